@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(orgsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build: host C++ (simulator, tests, tools) and, as an external project
+# driven from here, the bfin-elf cross build of firmware/ and vision/.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ORGSIM_WERROR "Treat warnings as errors" OFF)
+option(ORGSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(ORGSIM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(ORGSIM_CROSS "Cross-build firmware/ and vision/ for bfin-elf" ON)
+option(ORGSIM_WITH_SYSTEMC "Build the SystemC models" ON)
+
+set(ORGSIM_CACHE "$ENV{HOME}/.cache/orgsim" CACHE PATH "orgsim cache root (toolchain)")
+if(DEFINED ENV{ORGSIM_CACHE})
+  set(ORGSIM_CACHE "$ENV{ORGSIM_CACHE}" CACHE PATH "" FORCE)
+endif()
+set(ORGSIM_TOOLCHAIN_DIR "${ORGSIM_CACHE}/toolchain" CACHE PATH "bfin-elf toolchain prefix")
+
+add_compile_options(-Wall -Wextra)
+if(ORGSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ORGSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+enable_testing()
+include(cmake/OrgsimHelpers.cmake)
+
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+add_subdirectory(isa)
+add_subdirectory(vision)
+add_subdirectory(testbench)
+if(ORGSIM_WITH_SYSTEMC)
+  add_subdirectory(models)
+  add_subdirectory(rtl)
+endif()
+
+# --- cross build -----------------------------------------------------------
+if(ORGSIM_CROSS)
+  include(ExternalProject)
+  ExternalProject_Add(bfin
+    SOURCE_DIR ${CMAKE_SOURCE_DIR}/cmake/bfin-project
+    BINARY_DIR ${CMAKE_BINARY_DIR}/bfin
+    CMAKE_ARGS
+      -DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/cmake/bfin-elf.cmake
+      -DORGSIM_TOOLCHAIN_DIR=${ORGSIM_TOOLCHAIN_DIR}
+      -DORGSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+      -DCMAKE_BUILD_TYPE=Release
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    USES_TERMINAL_BUILD ON)
+  set(ORGSIM_BFIN_DIR ${CMAKE_BINARY_DIR}/bfin CACHE INTERNAL "")
+endif()
+
+add_subdirectory(tests)

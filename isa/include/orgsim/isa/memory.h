@@ -1,0 +1,93 @@
+// The ISS's view of the address space: a page table of direct host pointers
+// for RAM (the SystemC wrapper hands in DMI pointers here) and a slow path,
+// called through a plain function pointer, for MMRs and everything unmapped.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+namespace orgsim::isa {
+
+enum class AccessResult : uint8_t { Ok, Unmapped, Error };
+
+// Slow-path handler: returns Ok when it served the access. `data` holds the
+// value (little-endian, `size` bytes). `cycles` may be raised by the handler
+// to report the latency of the access in core cycles (timing layer).
+using SlowAccessFn = AccessResult (*)(void* context, uint32_t addr, void* data, unsigned size,
+                                      bool write, uint32_t* cycles);
+
+class Memory {
+ public:
+  static constexpr unsigned kPageBits = 12;
+  static constexpr uint32_t kPageSize = 1u << kPageBits;
+  static constexpr uint32_t kPageCount = 1u << (32 - kPageBits);
+
+  Memory();
+
+  // Maps [base, base+size) to host memory; both must be page aligned.
+  void map_direct(uint32_t base, uint32_t size, uint8_t* host, bool writable = true);
+  void unmap(uint32_t base, uint32_t size);
+  // Allocates and owns zeroed host memory for the range.
+  uint8_t* map_ram(uint32_t base, uint32_t size, bool writable = true);
+  void set_slow_path(SlowAccessFn fn, void* context) {
+    slow_fn_ = fn;
+    slow_context_ = context;
+  }
+
+  // Host pointer for addr if it is direct-mapped, else nullptr.
+  uint8_t* host_read_ptr(uint32_t addr) const {
+    uint8_t* page = read_pages_[addr >> kPageBits];
+    return page ? page + (addr & (kPageSize - 1)) : nullptr;
+  }
+  uint8_t* host_write_ptr(uint32_t addr) const {
+    uint8_t* page = write_pages_[addr >> kPageBits];
+    return page ? page + (addr & (kPageSize - 1)) : nullptr;
+  }
+
+  // Accesses of 1, 2 or 4 bytes that do not cross a page (the core only issues
+  // aligned accesses). Return false when nothing serves the address.
+  template <typename T>
+  bool read(uint32_t addr, T& value, uint32_t* cycles = nullptr) {
+    if (uint8_t* p = host_read_ptr(addr)) {
+      std::memcpy(&value, p, sizeof(T));
+      return true;
+    }
+    return slow(addr, &value, sizeof(T), false, cycles);
+  }
+  template <typename T>
+  bool write(uint32_t addr, T value, uint32_t* cycles = nullptr) {
+    if (uint8_t* p = host_write_ptr(addr)) {
+      std::memcpy(p, &value, sizeof(T));
+      if (code_pages_[addr >> kPageBits]) note_code_write(addr);
+      return true;
+    }
+    return slow(addr, &value, sizeof(T), true, cycles);
+  }
+
+  // Byte-wise debug access for loaders, GDB and syscalls; crosses pages and
+  // goes through the slow path for non-direct addresses.
+  bool read_block(uint32_t addr, void* out, uint32_t len);
+  bool write_block(uint32_t addr, const void* in, uint32_t len);
+
+  // Pages holding predecoded code; a write to one bumps code_generation() so
+  // the decode cache can drop stale entries.
+  void mark_code_page(uint32_t addr) { code_pages_[addr >> kPageBits] = 1; }
+  uint64_t code_generation() const { return code_generation_; }
+  void invalidate_code() { ++code_generation_; }
+
+ private:
+  bool slow(uint32_t addr, void* data, unsigned size, bool write, uint32_t* cycles);
+  void note_code_write(uint32_t) { ++code_generation_; }
+
+  std::unique_ptr<uint8_t*[]> read_pages_;
+  std::unique_ptr<uint8_t*[]> write_pages_;
+  std::unique_ptr<uint8_t[]> code_pages_;
+  std::vector<std::unique_ptr<uint8_t[]>> owned_;
+  SlowAccessFn slow_fn_ = nullptr;
+  void* slow_context_ = nullptr;
+  uint64_t code_generation_ = 0;
+};
+
+}  // namespace orgsim::isa

@@ -1,0 +1,33 @@
+// Internal interface between the bundle executor (cpu.cc) and the semantic
+// routines of the encoding groups (sem_*.cc). One routine per group; each
+// reads its named fields from the instruction words with field().
+#pragma once
+
+#include <cstdint>
+
+#include "orgsim/isa/cpu.h"
+
+namespace orgsim::isa {
+
+// Bits [shift, shift+width) of a 16-bit instruction word.
+constexpr unsigned field(uint16_t word, unsigned shift, unsigned width) {
+  return (word >> shift) & ((1u << width) - 1);
+}
+// The same bits, sign-extended.
+constexpr int32_t sfield(uint16_t word, unsigned shift, unsigned width) {
+  return int32_t(uint32_t(field(word, shift, width)) << (32 - width)) >> (32 - width);
+}
+constexpr int32_t sext(uint32_t value, unsigned width) {
+  return int32_t(value << (32 - width)) >> (32 - width);
+}
+
+using SemanticFn = void (*)(Cpu& cpu, const Insn& insn);
+
+#define ORGSIM_ISA_DECLARE(name) void exec_##name(Cpu& cpu, const Insn& insn);
+ORGSIM_ISA_GROUPS(ORGSIM_ISA_DECLARE)
+#undef ORGSIM_ISA_DECLARE
+
+// Indexed by Group.
+extern const SemanticFn kSemantics[unsigned(Group::Count)];
+
+}  // namespace orgsim::isa
