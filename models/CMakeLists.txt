@@ -1,1 +1,12 @@
-# models
+# SystemC TLM-2.0 models. SystemC 2.3.4 (Debian) ships pkg-config files only.
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(Threads REQUIRED)
+# Debian built libsystemc as C++17; SystemC's link-time API check must see the
+# same language level, while our own code stays C++20.
+add_library(orgsim_systemc INTERFACE)
+target_link_libraries(orgsim_systemc INTERFACE PkgConfig::SYSTEMC Threads::Threads)
+target_compile_definitions(orgsim_systemc INTERFACE SC_CPLUSPLUS=201703L)
+
+add_library(orgsim_models STATIC memory/ram.cc)
+target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)

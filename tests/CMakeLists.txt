@@ -10,3 +10,21 @@ foreach(src ${ORGSIM_ISA_TESTS})
   get_filename_component(name ${src} NAME_WE)
   orgsim_gtest(isa_${name} SOURCES ${src} LIBS orgsim_asm_harness)
 endforeach()
+
+if(ORGSIM_WITH_SYSTEMC)
+  # RTL blocks through Verilator.
+  orgsim_gtest(rtl_cam_timing SOURCES rtl/test_cam_timing.cc LIBS orgsim_rtl_cam_timing)
+  # Verilator's runtime headers are not -Wextra clean.
+  target_compile_options(rtl_cam_timing PRIVATE -Wno-unused-parameter)
+
+  # SystemC models: SystemC owns main() and calls sc_main, so these link
+  # gtest without its main and run as one CTest test each.
+  file(GLOB ORGSIM_MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/test_*.cc)
+  foreach(src ${ORGSIM_MODEL_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(models_${name} ${src})
+    target_link_libraries(models_${name} PRIVATE orgsim_models GTest::gtest)
+    add_test(NAME models_${name} COMMAND models_${name})
+    set_tests_properties(models_${name} PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+  endforeach()
+endif()

@@ -1,9 +1,150 @@
+// dsp32mac (multiply-accumulate into A0/A1, optionally extracting to a
+// register) and dsp32mult (multiply straight into a register).
 #include "exec.h"
+#include "mac_arith.h"
 
 namespace orgsim::isa {
 
-void exec_dsp32mac(Cpu& cpu, const Insn&) { cpu.illegal_instruction(); }
+namespace {
 
-void exec_dsp32mult(Cpu& cpu, const Insn&) { cpu.illegal_instruction(); }
+// Fields shared by both groups (include/opcode/bfin.h, DSP32Mac_*).
+struct MacFields {
+  unsigned op1, w1, P, MM, mmod;
+  unsigned src1, src0, dst, h10, h00, op0, w0, h11, h01;
+
+  explicit MacFields(const Insn& insn)
+      : op1(field(insn.iw0, 0, 2)),
+        w1(field(insn.iw0, 2, 1)),
+        P(field(insn.iw0, 3, 1)),
+        MM(field(insn.iw0, 4, 1)),
+        mmod(field(insn.iw0, 5, 4)),
+        src1(field(insn.iw1, 0, 3)),
+        src0(field(insn.iw1, 3, 3)),
+        dst(field(insn.iw1, 6, 3)),
+        h10(field(insn.iw1, 9, 1)),
+        h00(field(insn.iw1, 10, 1)),
+        op0(field(insn.iw1, 11, 2)),
+        w0(field(insn.iw1, 13, 1)),
+        h11(field(insn.iw1, 14, 1)),
+        h01(field(insn.iw1, 15, 1)) {}
+};
+
+uint16_t half(uint32_t r, unsigned high) { return uint16_t(high ? r >> 16 : r); }
+
+uint64_t acc40(const CpuState& s, unsigned n) { return uint64_t(s.ax[n] & 0xFF) << 32 | s.aw[n]; }
+
+// Legal modes per form, as bit masks over mmod.
+constexpr unsigned kMacModesPair = 0x131B;
+constexpr unsigned kMacModesHalf = 0x1B5F;
+constexpr unsigned kMultModesPair = 0x313;
+constexpr unsigned kMultModesHalf = 0x1B57;
+
+void set_v(Cpu& cpu, bool v) {
+  cpu.s.astat.v = v;
+  cpu.s.astat.v_copy = v;
+  if (v) cpu.s.astat.vs = 1;
+}
+
+}  // namespace
+
+void exec_dsp32mac(Cpu& cpu, const Insn& insn) {
+  const MacFields f(insn);
+  const bool mac1 = f.w1 || f.op1 != 3;
+  const bool mac0 = f.w0 || f.op0 != 3;
+  if (!mac1 && !mac0) cpu.illegal_instruction();
+  if ((f.w1 || f.w0) && f.mmod == mac::kW32) cpu.illegal_instruction();
+  if (!mac::in_set(f.mmod, f.P ? kMacModesPair : kMacModesHalf)) cpu.illegal_instruction();
+  // Even without a register destination the extraction is sized by P.
+  if (f.P && !mac::extracts_fullword(f.mmod)) cpu.illegal_instruction();
+
+  // Both units are computed before anything is written: each reads only its
+  // own accumulator, and an exception must leave the state untouched.
+  const bool biased = cpu.s.astat.rnd_mod;
+  const uint32_t s0 = cpu.dreg(f.src0), s1 = cpu.dreg(f.src1);
+  mac::MacResult r1{}, r0{};
+  if (mac1) {
+    r1 = mac::mac(acc40(cpu.s, 1), half(s0, f.h01), half(s1, f.h11), f.op1, f.mmod, f.MM, f.P,
+                  biased);
+  }
+  if (mac0) {
+    r0 = mac::mac(acc40(cpu.s, 0), half(s0, f.h00), half(s1, f.h10), f.op0, f.mmod, false, f.P,
+                  biased);
+  }
+
+  auto update_acc = [&cpu](unsigned n, const mac::MacResult& r) {
+    // Queued like register writes, so a fault in another slot of the bundle
+    // leaves the accumulator as it was.
+    cpu.set_reg(n ? REG_A1X : REG_A0X, uint32_t(r.acc >> 32));
+    cpu.set_reg(n ? REG_A1W : REG_A0W, uint32_t(r.acc));
+    if (n) {
+      cpu.s.astat.av1 = r.av;
+      if (r.av) cpu.s.astat.av1s = 1;
+    } else {
+      cpu.s.astat.av0 = r.av;
+      if (r.av) cpu.s.astat.av0s = 1;
+    }
+  };
+  if (mac1 && f.op1 != 3) update_acc(1, r1);
+  if (mac0 && f.op0 != 3) update_acc(0, r0);
+
+  if (f.w1) {
+    if (f.P) {
+      cpu.set_reg(REG_R0 + f.dst + 1, r1.result);  // the sim's R7+1 is P0
+    } else {
+      cpu.set_dreg_hi(f.dst, uint16_t(r1.result));
+    }
+  }
+  if (f.w0) {
+    if (f.P) {
+      cpu.set_dreg(f.dst, r0.result);
+    } else {
+      cpu.set_dreg_lo(f.dst, uint16_t(r0.result));
+    }
+  }
+
+  if (f.P || f.w0 || f.w1) set_v(cpu, (f.w1 && r1.v) || (f.w0 && r0.v));
+
+  // Only the pure moves from an accumulator (op == 3) set AZ/AN.
+  const bool move1 = f.w1 && f.op1 == 3;
+  const bool move0 = f.w0 && f.op0 == 3;
+  if (move1 || move0) {
+    cpu.s.astat.az = (move1 && r1.result == 0) || (move0 && r0.result == 0);
+    cpu.s.astat.an = (move1 && r1.n) || (move0 && r0.n);
+  }
+}
+
+void exec_dsp32mult(Cpu& cpu, const Insn& insn) {
+  const MacFields f(insn);
+  if (!f.w1 && !f.w0) cpu.illegal_instruction();
+  if (!mac::in_set(f.mmod, f.P ? kMultModesPair : kMultModesHalf)) cpu.illegal_instruction();
+  if (f.op1 != 0 || f.op0 != 0) cpu.illegal_instruction();
+  if (f.P && ((f.dst & 1) || !mac::pair_move_mode(f.mmod))) cpu.illegal_instruction();
+  if (!f.P && !mac::half_move_mode(f.mmod)) cpu.illegal_instruction();
+
+  const bool biased = cpu.s.astat.rnd_mod;
+  const uint32_t s0 = cpu.dreg(f.src0), s1 = cpu.dreg(f.src1);
+  bool v = false;
+  if (f.w1) {
+    const mac::Product p = mac::multiply(half(s0, f.h01), half(s1, f.h11), f.mmod, f.MM);
+    const uint32_t res = mac::extract(p.value, f.mmod, f.MM, f.P, biased, v);
+    v |= p.saturated;
+    if (f.P) {
+      cpu.set_dreg(f.dst + 1, res);
+    } else {
+      cpu.set_dreg_hi(f.dst, uint16_t(res));
+    }
+  }
+  if (f.w0) {
+    const mac::Product p = mac::multiply(half(s0, f.h00), half(s1, f.h10), f.mmod, false);
+    const uint32_t res = mac::extract(p.value, f.mmod, false, f.P, biased, v);
+    v |= p.saturated;
+    if (f.P) {
+      cpu.set_dreg(f.dst, res);
+    } else {
+      cpu.set_dreg_lo(f.dst, uint16_t(res));
+    }
+  }
+  set_v(cpu, v);
+}
 
 }  // namespace orgsim::isa
