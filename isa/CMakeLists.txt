@@ -1,8 +1,11 @@
 # The Blackfin instruction-set simulator: no SystemC in here.
 add_library(orgsim_isa STATIC
   src/decode.cc
+  src/disasm.cc
   src/memory.cc
   src/cpu.cc
+  src/elf.cc
+  src/syscalls.cc
   src/semantics_table.cc
   src/sem_control.cc
   src/sem_alu16.cc
@@ -13,3 +16,7 @@ add_library(orgsim_isa STATIC
 )
 target_include_directories(orgsim_isa PUBLIC include)
 target_compile_options(orgsim_isa PRIVATE -O2)
+
+# Standalone runner for Blackfin ELF programs (like the GNU sim's bfin-elf-run).
+add_executable(orgsim-run run/orgsim_run.cc)
+target_link_libraries(orgsim-run PRIVATE orgsim_isa)

@@ -28,3 +28,24 @@ if(ORGSIM_WITH_SYSTEMC)
     set_tests_properties(models_${name} PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endforeach()
 endif()
+
+# Toolchain and bootstrap acceptance.
+add_test(NAME toolchain_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/toolchain_smoke.sh ${ORGSIM_TOOLCHAIN_DIR}
+          ${CMAKE_SOURCE_DIR}/firmware/apps/hello/hello.c
+          ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/hello.expected)
+add_test(NAME bootstrap_warm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/bootstrap_warm.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME bootstrap_broken_step
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/bootstrap_broken_step.sh ${CMAKE_SOURCE_DIR})
+# Both run apt/dpkg; never at the same time as each other.
+set_tests_properties(bootstrap_warm bootstrap_broken_step PROPERTIES RESOURCE_LOCK apt)
+
+# Vision library host tests (OpenCV references).
+add_subdirectory(vision)
+
+# Disassembler vs bfin-elf-objdump (tests/isa/objdump_compare).
+add_subdirectory(isa/objdump_compare)
+
+# C programs run under orgsim-run and the reference simulator.
+add_subdirectory(diff)

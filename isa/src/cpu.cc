@@ -10,23 +10,49 @@ namespace {
 constexpr uint32_t kCoreMmrBase = 0xFFE00000;
 constexpr uint32_t kSystemMmrBase = 0xFFC00000;
 
-// Core MMR offsets (Blackfin Programming Reference, core MMR assignments).
+// Core MMRs (Blackfin Programming Reference, "Core MMR Assignments").
+constexpr uint32_t kMmuBase = 0xFFE00000, kMmuEnd = 0xFFE02000;
 constexpr uint32_t kEvt0 = 0xFFE02000;
+constexpr uint32_t kEvtOverride = 0xFFE02100;
 constexpr uint32_t kImask = 0xFFE02104;
 constexpr uint32_t kIpend = 0xFFE02108;
 constexpr uint32_t kIlat = 0xFFE0210C;
 constexpr uint32_t kIprio = 0xFFE02110;
-constexpr uint32_t kEvtOverride = 0xFFE02100;
 constexpr uint32_t kTcntl = 0xFFE03000;
 constexpr uint32_t kTperiod = 0xFFE03004;
 constexpr uint32_t kTscale = 0xFFE03008;
 constexpr uint32_t kTcount = 0xFFE0300C;
 constexpr uint32_t kDspid = 0xFFE05000;
+constexpr uint32_t kDbgstat = 0xFFE05008;
+
+// MMU register indexes (offset / 4 from 0xFFE00000).
+constexpr unsigned kSramBase = 0x000 / 4, kDmemControl = 0x004 / 4, kDcplbStatus = 0x008 / 4,
+                   kDcplbFaultAddr = 0x00C / 4, kDcplbAddr = 0x100 / 4, kDcplbData = 0x200 / 4,
+                   kDtestCommand = 0x300 / 4, kDtestData = 0x400 / 4, kImemControl = 0x1004 / 4,
+                   kIcplbStatus = 0x1008 / 4, kIcplbFaultAddr = 0x100C / 4,
+                   kIcplbAddr = 0x1100 / 4, kIcplbData = 0x1200 / 4, kItestCommand = 0x1300 / 4,
+                   kItestData = 0x1400 / 4;
+constexpr uint32_t kEnCplb = 1u << 1;
+constexpr uint32_t CPLB_VALID = 1u << 0, CPLB_USER_RD = 1u << 2, CPLB_USER_WR = 1u << 3,
+                   CPLB_SUPV_WR = 1u << 4, CPLB_DIRTY = 1u << 7, CPLB_L1_CHBL = 1u << 12,
+                   CPLB_WT = 1u << 14;
+
+constexpr uint32_t IPEND_EMU = 1u << 0, IPEND_RST = 1u << 1, IPEND_IRPTEN = 1u << 4;
+constexpr uint32_t kUnmaskable = 0x001F, kMaskable = 0xFFE0;
+constexpr int kUser = 16;  // "level" of user mode in priority comparisons
+
+// TCNTL bits.
+constexpr uint32_t TMPWR = 1u << 0, TMREN = 1u << 1, TAUTORLD = 1u << 2, TINT = 1u << 3;
+
+// HWERRCAUSE values (SEQSTAT[18:14]).
+constexpr unsigned HWERR_EXTERN_ADDR = 0x03, HWERR_RAISE_5 = 0x18;
 
 AccessResult cpu_slow_path(void* context, uint32_t addr, void* data, unsigned size, bool write,
                            uint32_t* cycles) {
   Cpu& cpu = *static_cast<Cpu*>(context);
   if (addr >= kCoreMmrBase) {
+    // The virtual environment has no core devices (as the GNU simulator).
+    if (!cpu.operating()) return AccessResult::Unmapped;
     return cpu.core_mmr_access(addr, data, size, write) ? AccessResult::Ok : AccessResult::Error;
   }
   if (addr >= kSystemMmrBase && cpu.hooks().system_mmr) {
@@ -35,19 +61,67 @@ AccessResult cpu_slow_path(void* context, uint32_t addr, void* data, unsigned si
   return AccessResult::Unmapped;
 }
 
+// Lowest set bit of the IPEND bits that name an event level, or -1.
+int lowest_level(uint32_t bits) {
+  bits &= ~(IPEND_EMU | IPEND_IRPTEN);
+  return bits ? __builtin_ctz(bits) : -1;
+}
+
+const char* excause_name(uint8_t excause) {
+  if (excause < 0x10) return "EXCPT instruction";
+  switch (excause) {
+    case EXC_SINGLE_STEP: return "hardware single step";
+    case EXC_TRACE_FULL: return "trace buffer overflow";
+    case EXC_UNDEF_INSN: return "undefined instruction";
+    case EXC_ILLEGAL_COMBINATION: return "illegal instruction combination";
+    case EXC_DATA_PROTECTION: return "data access protection violation";
+    case EXC_DATA_MISALIGNED: return "misaligned data access";
+    case EXC_UNRECOVERABLE: return "unrecoverable event (double fault)";
+    case EXC_DATA_CPLB_MISS: return "data access to unmapped memory (CPLB miss)";
+    case EXC_DATA_CPLB_MULTI: return "multiple data CPLB hits";
+    case EXC_EMU_WATCHPOINT: return "watchpoint match";
+    case EXC_INSN_MISALIGNED: return "misaligned instruction fetch";
+    case EXC_INSN_PROTECTION: return "instruction fetch protection violation";
+    case EXC_INSN_CPLB_MISS: return "instruction fetch from unmapped memory (CPLB miss)";
+    case EXC_INSN_CPLB_MULTI: return "multiple instruction CPLB hits";
+    case EXC_ILLEGAL_SUPERVISOR: return "illegal use of a supervisor resource";
+    default: return "reserved exception";
+  }
+}
+
 }  // namespace
 
-Cpu::Cpu(Memory& memory) : mem(memory) { mem.set_slow_path(cpu_slow_path, this); }
+Cpu::Cpu(Memory& memory) : mem(memory) {
+  mem.set_slow_path(cpu_slow_path, this);
+  reset(0);
+}
 
 void Cpu::reset(uint32_t entry) {
   s = CpuState{};
   s.pc = entry;
+  s.syscfg = 0x30;
   s.supervisor = true;
+  ksp = 0;
+  emudat_out = 0;
   pending_count_ = 0;
-  imask = 0x1F;
-  ipend = 0x10;
+  service_excause_ = -1;
+  std::memset(evt, 0, sizeof evt);
+  imask = kUnmaskable;
+  ipend = operating() ? (IPEND_RST | IPEND_IRPTEN) : 0;
   ilat = 0;
+  iprio = 0;
+  evt_override = 0;
+  tcntl = tperiod = tscale = tcount = 0;
+  timer_running_ = false;
+  timer_left_ = 0;
+  dbgstat = 0;
+  std::memset(mmu, 0, sizeof mmu);
+  mmu[kSramBase] = 0xFF800000;
+  mmu[kDmemControl] = 1;
+  mmu[kImemControl] = 1;
   exit_code_ = 0;
+  fault_excause_ = 0;
+  fault_pc_ = 0;
   stop_message_.clear();
   stop_requested_ = false;
 }
@@ -89,8 +163,15 @@ void Cpu::set_dreg_hi(unsigned n, uint16_t v) {
   queue(where, (*where & 0xFFFFu) | uint32_t(v) << 16);
 }
 
+bool Cpu::reg_reserved(unsigned allreg) {
+  const unsigned grp = (allreg >> 3) & 7, idx = allreg & 7;
+  return (grp == 4 && (idx == 4 || idx == 5)) || grp == 5;
+}
+
 uint32_t Cpu::reg(unsigned allreg) {
-  const unsigned grp = allreg >> 3, idx = allreg & 7;
+  const unsigned grp = (allreg >> 3) & 7, idx = allreg & 7;
+  if (reg_reserved(allreg)) illegal_instruction();
+  if (grp == 7) require_supervisor();
   switch (grp) {
     case 0:
     case 1: return s.dpreg[allreg & 15];
@@ -103,9 +184,8 @@ uint32_t Cpu::reg(unsigned allreg) {
         case 2: return uint32_t(int32_t(int8_t(s.ax[1])));
         case 3: return s.aw[1];
         case 6: return s.astat.pack();
-        case 7: return s.rets;
+        default: return s.rets;
       }
-      break;
     case 6:
       switch (idx) {
         case 0: return s.lc[0];
@@ -117,27 +197,30 @@ uint32_t Cpu::reg(unsigned allreg) {
         case 6:
           s.cycles2_shadow = uint32_t(s.cycles >> 32);
           return uint32_t(s.cycles);
-        case 7: return s.cycles2_shadow;
+        default: return s.cycles2_shadow;
       }
-      break;
-    case 7:
+    default:
       switch (idx) {
         case 0: return s.usp;
-        case 1: require_supervisor(); return s.seqstat;
-        case 2: require_supervisor(); return s.syscfg;
-        case 3: require_supervisor(); return s.reti;
-        case 4: require_supervisor(); return s.retx;
-        case 5: require_supervisor(); return s.retn;
-        case 6: require_supervisor(); return s.rete;
-        case 7: return s.emudat;
+        case 1: return s.seqstat;
+        case 2: return s.syscfg;
+        case 3: return s.reti;
+        case 4: return s.retx;
+        case 5: return s.retn;
+        case 6: return s.rete;
+        default: return s.emudat;
       }
-      break;
   }
-  illegal_instruction();
 }
 
 void Cpu::set_reg(unsigned allreg, uint32_t v) {
-  const unsigned grp = allreg >> 3, idx = allreg & 7;
+  const unsigned grp = (allreg >> 3) & 7, idx = allreg & 7;
+  if (grp == 4 && idx == 6) {
+    s.astat.unpack(v);
+    return;
+  }
+  if (reg_reserved(allreg)) illegal_instruction();
+  if (grp == 7) require_supervisor();
   switch (grp) {
     case 0:
     case 1: queue(&s.dpreg[allreg & 15], v); return;
@@ -149,234 +232,622 @@ void Cpu::set_reg(unsigned allreg, uint32_t v) {
         case 1: queue(&s.aw[0], v); return;
         case 2: queue(&s.ax[1], uint32_t(int32_t(int8_t(v)))); return;
         case 3: queue(&s.aw[1], v); return;
-        case 6: s.astat.unpack(v); return;
-        case 7: queue(&s.rets, v); return;
+        default: queue(&s.rets, v); return;
       }
-      break;
     case 6:
       switch (idx) {
         case 0: queue(&s.lc[0], v); return;
-        case 1: queue(&s.lt[0], v); return;
+        case 1: queue(&s.lt[0], v & ~1u); return;
         case 2: queue(&s.lb[0], v); return;
         case 3: queue(&s.lc[1], v); return;
-        case 4: queue(&s.lt[1], v); return;
+        case 4: queue(&s.lt[1], v & ~1u); return;
         case 5: queue(&s.lb[1], v); return;
         case 6: s.cycles = (s.cycles & 0xFFFFFFFF00000000ull) | v; return;
-        case 7: s.cycles = (s.cycles & 0xFFFFFFFFull) | uint64_t(v) << 32; return;
+        default: s.cycles = (s.cycles & 0xFFFFFFFFull) | uint64_t(v) << 32; return;
       }
-      break;
-    case 7:
+    default:
       switch (idx) {
         case 0: queue(&s.usp, v); return;
-        case 1: require_supervisor(); queue(&s.seqstat, v); return;
-        case 2: require_supervisor(); queue(&s.syscfg, v); return;
-        case 3: require_supervisor(); queue(&s.reti, v); return;
-        case 4: require_supervisor(); queue(&s.retx, v); return;
-        case 5: require_supervisor(); queue(&s.retn, v); return;
-        case 6: require_supervisor(); queue(&s.rete, v); return;
-        case 7: queue(&s.emudat, v); return;
+        case 1: return;  // SEQSTAT is read-only
+        case 2: queue(&s.syscfg, v); return;
+        case 3: queue(&s.reti, v); return;
+        case 4: queue(&s.retx, v); return;
+        case 5: queue(&s.retn, v); return;
+        case 6: queue(&s.rete, v); return;
+        default: queue(&emudat_out, v); return;  // EMUDAT writes go to the emulator
       }
-      break;
   }
-  illegal_instruction();
 }
 
 // --- memory -----------------------------------------------------------------
 
+// The core's implicit and CPLB checks on one access (GNU sim: mmu_check_addr).
+// Returns an EXCAUSE, or 0 when the access may go ahead.
+int Cpu::check_access(uint32_t addr, unsigned size, bool write, bool insn) {
+  const bool supv = s.supervisor;
+  const bool dag1 = parallel_ && slot_ == 2 && !insn;
+  const bool l1 = (addr & 0xFF000000) == 0xFF000000;
+  const bool l1_code = (addr & 0xFFF00000) == 0xFFA00000;
+  // Implicit rules: 3 misaligned, 1 protection, 0 miss, 4 hardware error,
+  // -1 valid, -2 no opinion.
+  int implicit = -2;
+  if (addr & (size - 1)) {
+    implicit = 3;
+  } else if (addr >= kSystemMmrBase) {
+    implicit = insn ? 0 : (!supv || dag1) ? 1 : -1;
+  } else if (l1) {
+    implicit = insn ? (l1_code ? -1 : 1) : (l1_code ? 4 : -1);
+  }
+  if (!operating()) {
+    if (implicit < 0) return 0;
+    if (implicit == 3) return insn ? EXC_INSN_MISALIGNED : EXC_DATA_MISALIGNED;
+    if (addr >= kSystemMmrBase) return EXC_ILLEGAL_SUPERVISOR;
+    return insn ? EXC_INSN_CPLB_MISS : EXC_DATA_CPLB_MISS;
+  }
+  const uint32_t control = mmu[insn ? kImemControl : kDmemControl];
+  int hits = 1;
+  uint32_t faults = 0;
+  bool violation = false;
+  if (control & kEnCplb) {
+    static constexpr uint32_t kPageSizes[4] = {0x400, 0x1000, 0x100000, 0x400000};
+    const uint32_t* addrs = &mmu[insn ? kIcplbAddr : kDcplbAddr];
+    const uint32_t* datas = &mmu[insn ? kIcplbData : kDcplbData];
+    hits = 0;
+    for (unsigned n = 0; n < 16; ++n) {
+      const uint32_t data = datas[n];
+      if (!(data & CPLB_VALID)) continue;
+      const uint64_t lo = addrs[n], hi = lo + kPageSizes[(data >> 16) & 3];
+      if (addr < lo || addr >= hi) continue;
+      ++hits;
+      faults |= 1u << n;
+      if (write) {
+        if (!supv && !(data & CPLB_USER_WR)) violation = true;
+        if (supv && !(data & CPLB_SUPV_WR)) violation = true;
+        if ((data & (CPLB_WT | CPLB_L1_CHBL | CPLB_DIRTY)) == CPLB_L1_CHBL) violation = true;
+      } else if (!supv && !(data & CPLB_USER_RD)) {
+        violation = true;
+      }
+    }
+  }
+  if (!violation && hits < 2) {
+    switch (implicit) {
+      case -1: return 0;
+      case -2:
+        if (hits == 1) return 0;
+        break;
+      case 4: hardware_error(HWERR_EXTERN_ADDR); return 0;
+      default: hits = implicit; break;
+    }
+  } else if (hits > 2) {
+    hits = 2;
+  }
+  // Log the fault in the CPLB status registers. Data faults also record the
+  // PC in the instruction side.
+  if (!insn) {
+    mmu[kIcplbFaultAddr] = s.pc;
+    mmu[kIcplbStatus] = uint32_t(supv) << 17;
+  }
+  mmu[insn ? kIcplbFaultAddr : kDcplbFaultAddr] = addr;
+  mmu[insn ? kIcplbStatus : kDcplbStatus] = uint32_t(hits == 0) << 19 | uint32_t(dag1) << 18 |
+                                            uint32_t(supv) << 17 | uint32_t(write) << 16 |
+                                            faults;
+  static constexpr uint8_t kInsn[4] = {EXC_INSN_CPLB_MISS, EXC_INSN_PROTECTION,
+                                       EXC_INSN_CPLB_MULTI, EXC_INSN_MISALIGNED};
+  static constexpr uint8_t kData[4] = {EXC_DATA_CPLB_MISS, EXC_DATA_PROTECTION,
+                                       EXC_DATA_CPLB_MULTI, EXC_DATA_MISALIGNED};
+  return (insn ? kInsn : kData)[hits];
+}
+
+// An access the memory map could not serve, in the virtual environment or
+// in MMR space (an external bus error in the operating environment is a
+// hardware error instead; see bus_error()).
+void Cpu::memory_fault(uint32_t addr, bool write, bool insn) {
+  const uint8_t excause = addr >= kSystemMmrBase ? EXC_ILLEGAL_SUPERVISOR
+                          : insn                 ? EXC_INSN_CPLB_MISS
+                                                 : EXC_DATA_CPLB_MISS;
+  if (operating()) {
+    if (!insn) {
+      mmu[kIcplbFaultAddr] = s.pc;
+      mmu[kIcplbStatus] = uint32_t(s.supervisor) << 17;
+    }
+    const bool dag1 = parallel_ && slot_ == 2 && !insn;
+    mmu[insn ? kIcplbFaultAddr : kDcplbFaultAddr] = addr;
+    mmu[insn ? kIcplbStatus : kDcplbStatus] =
+        uint32_t(dag1) << 18 | uint32_t(s.supervisor) << 17 | uint32_t(write) << 16;
+  }
+  raise_exception(excause);
+}
+
+void Cpu::bus_error(uint32_t addr, bool write, bool insn) {
+  if (addr >= kSystemMmrBase || !operating()) memory_fault(addr, write, insn);
+  hardware_error(HWERR_EXTERN_ADDR);
+}
+
+void Cpu::data_check(uint32_t addr, unsigned size, bool write) {
+  if (const int e = check_access(addr, size, write, false)) raise_exception(uint8_t(e));
+}
+
 uint8_t Cpu::load8(uint32_t addr) {
-  uint8_t v;
-  if (!mem.read(addr, v)) raise_exception(EXC_DATA_PROTECTION);
+  data_check(addr, 1, false);
+  uint8_t v = 0;
+  if (!mem.read(addr, v)) {
+    bus_error(addr, false, false);
+  }
   return v;
 }
 uint16_t Cpu::load16(uint32_t addr) {
-  if (addr & 1) raise_exception(EXC_DATA_MISALIGNED);
-  uint16_t v;
-  if (!mem.read(addr, v)) raise_exception(EXC_DATA_PROTECTION);
+  data_check(addr, 2, false);
+  uint16_t v = 0;
+  if (!mem.read(addr, v)) {
+    bus_error(addr, false, false);
+  }
   return v;
 }
 uint32_t Cpu::load32(uint32_t addr) {
-  if (addr & 3) raise_exception(EXC_DATA_MISALIGNED);
-  uint32_t v;
-  if (!mem.read(addr, v)) raise_exception(EXC_DATA_PROTECTION);
+  data_check(addr, 4, false);
+  uint32_t v = 0;
+  if (!mem.read(addr, v)) {
+    bus_error(addr, false, false);
+  }
   return v;
 }
 void Cpu::store8(uint32_t addr, uint8_t v) {
-  if (!mem.write(addr, v)) raise_exception(EXC_DATA_PROTECTION);
+  data_check(addr, 1, true);
+  if (!mem.write(addr, v)) {
+    bus_error(addr, true, false);
+  }
 }
 void Cpu::store16(uint32_t addr, uint16_t v) {
-  if (addr & 1) raise_exception(EXC_DATA_MISALIGNED);
-  if (!mem.write(addr, v)) raise_exception(EXC_DATA_PROTECTION);
+  data_check(addr, 2, true);
+  if (!mem.write(addr, v)) {
+    bus_error(addr, true, false);
+  }
 }
 void Cpu::store32(uint32_t addr, uint32_t v) {
-  if (addr & 3) raise_exception(EXC_DATA_MISALIGNED);
-  if (!mem.write(addr, v)) raise_exception(EXC_DATA_PROTECTION);
+  data_check(addr, 4, true);
+  if (!mem.write(addr, v)) {
+    bus_error(addr, true, false);
+  }
+}
+
+void Cpu::check_cache_line(uint32_t addr, bool write, bool insn) {
+  const int e = check_access(addr & ~31u, 32, write, insn);
+  if (e == 0) return;
+  // Protection violations do not apply to the cache instructions.
+  if (e == (insn ? EXC_INSN_PROTECTION : EXC_DATA_PROTECTION)) return;
+  raise_exception(uint8_t(e));
 }
 
 uint16_t Cpu::fetch16(uint32_t addr) {
   uint16_t v;
   if (uint8_t* p = mem.host_read_ptr(addr)) {
-    std::memcpy(&v, p, 2);
-    return v;
+    // Direct memory: only the implicit rules can object (L1 data is not
+    // executable, CPLBs when enabled).
+    if ((addr & 0xFF000000) != 0xFF000000 && !(operating() && (mmu[kImemControl] & kEnCplb))) {
+      std::memcpy(&v, p, 2);
+      return v;
+    }
   }
-  if (!mem.read(addr, v)) raise_exception(EXC_INSN_PROTECTION);
+  if (const int e = check_access(addr, 2, false, true)) raise_exception(uint8_t(e));
+  if (!mem.read(addr, v)) {
+    bus_error(addr, false, true);
+    v = 0;
+  }
   return v;
 }
 
+void Cpu::check_branch_target(uint32_t target) {
+  if (const int e = check_access(target, 2, false, true)) raise_exception(uint8_t(e));
+}
+
 // Circular buffer addressing (Programming Reference, "Circular Buffer
-// Addressing"): with L != 0 the new index wraps into [B, B+L).
+// Addressing"). The DAG picks I+M or I+M-/+L from the carries of I+M and
+// B+L, which differs from modular arithmetic when the buffer or the index
+// straddles the top of the address space; with L = 0 both give I+M.
 uint32_t Cpu::dag_add(unsigned n, int32_t modifier) const {
-  const uint32_t i = s.i[n], b = s.b[n], l = s.l[n];
-  uint32_t res = i + uint32_t(modifier);
-  if (l != 0) {
-    const uint64_t m = uint32_t(modifier < 0 ? -int64_t(modifier) : modifier);
-    if (modifier < 0) {
-      if (uint64_t(i) - m < uint64_t(b)) res += l;
-      // Written in 64-bit to avoid wrap of the comparisons.
-      if (int64_t(i) - int64_t(m) < int64_t(b)) res = i - uint32_t(m) + l;
-    } else {
-      if (uint64_t(i) + m >= uint64_t(b) + l) res = i + uint32_t(m) - l;
-    }
+  const uint64_t i = s.i[n & 3], b = s.b[n & 3], l = s.l[n & 3];
+  const uint64_t im = i + uint32_t(modifier);
+  const uint32_t im32 = uint32_t(im);
+  const bool im_carry = (im >> 32) & 1;
+  if (modifier < 0) {
+    const bool no_borrow = ((i >> 31) & 1) || im_carry;
+    return (im32 < b) == no_borrow ? uint32_t(im + l) : im32;
   }
-  return res;
+  const uint64_t lb = l + b;
+  const bool same_carry = im_carry == bool((lb >> 32) & 1);
+  return same_carry != (im32 < uint32_t(lb)) ? uint32_t(im - l) : im32;
+}
+
+uint32_t Cpu::dag_sub(unsigned n, int32_t modifier) const {
+  const uint64_t i = s.i[n & 3], b = s.b[n & 3], l = s.l[n & 3];
+  const uint64_t im = i + uint32_t(0u - uint32_t(modifier));
+  const uint32_t im32 = uint32_t(im);
+  const bool im_carry = (im >> 32) & 1;
+  if (modifier < 0) {
+    const uint64_t lb = l + b;
+    const bool same_carry = (((i >> 31) & 1) && im_carry) == bool((lb >> 32) & 1);
+    return same_carry != (im32 < uint32_t(lb)) ? uint32_t(im - l) : im32;
+  }
+  const bool no_borrow = modifier == 0 || im_carry;
+  return (im32 < b) == no_borrow ? uint32_t(im + l) : im32;
 }
 
 void Cpu::setup_loop(unsigned n, uint32_t top, uint32_t bottom, uint32_t count) {
-  queue(&s.lt[n], top);
-  queue(&s.lb[n], bottom);
-  queue(&s.lc[n], count);
+  queue(&s.lt[n & 1], top);
+  queue(&s.lb[n & 1], bottom);
+  queue(&s.lc[n & 1], count);
+}
+
+uint32_t Cpu::loop_next_pc() const {
+  // Loop 1 is checked first: it is the inner loop when both end together.
+  for (int n = 1; n >= 0; --n) {
+    if (s.lc[n] > 1 && s.pc == s.lb[n]) return s.lt[n];
+  }
+  return s.pc + cur_len_;
 }
 
 // --- events -----------------------------------------------------------------
 
-void Cpu::raise_interrupt(unsigned ivg) { ilat |= 1u << ivg; }
-void Cpu::clear_interrupt(unsigned ivg) { ilat &= ~(1u << ivg); }
+int Cpu::current_ivg() const { return operating() ? lowest_level(ipend) : -1; }
+
+// Moves between user and supervisor mode after IPEND changed: SP swaps with
+// the kernel/user stack pointer, and bit 0 of LB0/LB1 is set while in an
+// event so user loop bottoms never match in a handler.
+void Cpu::update_mode(int prev_ivg) {
+  const int now = lowest_level(ipend);
+  s.supervisor = now >= 0;
+  if (prev_ivg < 0 && now >= 0) {
+    s.lb[0] |= 1;
+    s.lb[1] |= 1;
+    s.usp = s.sp();
+    s.sp() = ksp;
+  } else if (prev_ivg >= 0 && now < 0) {
+    s.lb[0] &= ~1u;
+    s.lb[1] &= ~1u;
+    ksp = s.sp();
+    s.sp() = s.usp;
+  }
+}
+
+void Cpu::enter_event(unsigned ivg, int curr_ivg) {
+  const uint32_t pc = s.pc;
+  const int prev = lowest_level(ipend);
+  ipend |= 1u << ivg;
+  ilat &= ~(1u << ivg);
+  switch (ivg) {
+    case IVG_EMU:
+      // No emulator attached: note the event and carry on.
+      s.rete = pc;
+      return;
+    case IVG_RST: stop(StopReason::Exited, 0, "core reset");
+    case IVG_NMI: s.retn = pc; break;
+    case IVG_EVX: break;  // RETX set by take_exception
+    case IVG_IRPTEN: stop(StopReason::Fault, 1, "RAISE 4 has no defined behaviour");
+    default: s.reti = pc | (int(ivg) == curr_ivg ? 1 : 0); break;
+  }
+  if (ivg >= IVG7 && (evt_override & 0xFF80 & (1u << ivg))) {
+    s.pc = 0xEF000000;  // the reset vector (boot ROM)
+  } else {
+    s.pc = evt[ivg];
+  }
+  if (ivg >= IVG_IVHW) ipend |= IPEND_IRPTEN;
+  s.idle = false;
+  update_mode(prev);
+}
+
+// Takes the highest-priority latched interrupt when it may preempt the
+// current level (GNU sim: _cec_raise with no new event).
+bool Cpu::service_events() {
+  if (!operating() || !ilat) return false;
+  if (ipend & IPEND_IRPTEN) return false;
+  const uint32_t pending = ilat & imask;
+  if (!pending) return false;
+  const int ivg = __builtin_ctz(pending);
+  int curr = lowest_level(ipend);
+  if (curr < 0) curr = kUser;
+  const bool snen = s.syscfg & SYSCFG_SNEN;
+  if (ivg > curr || (ivg == curr && !snen)) return false;
+  if (ivg <= IVG_EVX && ivg != IVG_EMU && ivg != IVG_RST && curr <= ivg) {
+    s.seqstat = (s.seqstat & ~0x3Fu) | EXC_UNRECOVERABLE;
+    fault_excause_ = EXC_UNRECOVERABLE;
+    fault_pc_ = s.pc;
+    stop(StopReason::Fault, 1, "double fault");
+  }
+  enter_event(unsigned(ivg), curr);
+  return true;
+}
+
+void Cpu::raise_interrupt(unsigned ivg) {
+  ivg &= 15;
+  ilat |= 1u << ivg;
+  if (!operating()) return;
+  // A device event is taken at once when nothing blocks it; otherwise it
+  // stays latched (GNU sim: _cec_raise for a given level).
+  int curr = lowest_level(ipend);
+  if (curr < 0) curr = kUser;
+  const bool snen = s.syscfg & SYSCFG_SNEN;
+  if ((ipend & IPEND_IRPTEN) && curr != kUser) return;
+  if (!(imask & (1u << ivg))) return;
+  if (int(ivg) < curr || (snen && int(ivg) == curr)) {
+    try {
+      enter_event(ivg, curr);
+    } catch (const CpuStop& stop) {
+      exit_code_ = stop.exit_code;
+      stop_requested_ = true;
+    }
+  }
+}
+
+void Cpu::clear_interrupt(unsigned ivg) { ilat &= ~(1u << (ivg & 15)); }
+
+void Cpu::latch(unsigned ivg) {
+  if (!operating()) return;  // the virtual environment has no CEC
+  ilat |= 1u << ivg;
+}
+
+void Cpu::hardware_error(unsigned cause) {
+  s.seqstat = (s.seqstat & ~(0x1Fu << 14)) | (cause & 0x1F) << 14;
+  latch(IVG_IVHW);
+}
+
+void Cpu::virtual_fault(uint8_t excause) {
+  s.seqstat = (s.seqstat & ~0x3Fu) | excause;
+  fault_excause_ = excause;
+  fault_pc_ = s.pc;
+  char msg[96];
+  std::snprintf(msg, sizeof msg, "unhandled exception 0x%02x (%s)", excause, excause_name(excause));
+  stop(StopReason::Fault, excause, msg);
+}
+
+void Cpu::take_exception(uint8_t excause, uint32_t return_pc) {
+  if (!operating()) virtual_fault(excause);
+  s.seqstat = (s.seqstat & ~0x3Fu) | excause;
+  const bool memory_cause =
+      excause == EXC_INSN_MISALIGNED || excause == EXC_DATA_MISALIGNED ||
+      excause == EXC_INSN_CPLB_MISS || excause == EXC_DATA_CPLB_MISS ||
+      excause == EXC_INSN_PROTECTION || excause == EXC_DATA_PROTECTION ||
+      excause == EXC_INSN_CPLB_MULTI || excause == EXC_DATA_CPLB_MULTI;
+  if (!memory_cause) {
+    mmu[kIcplbFaultAddr] = s.pc;
+    mmu[kIcplbStatus] = uint32_t(lowest_level(ipend) >= 0) << 17;
+  }
+  // An exception while at the exception level or above (NMI, reset) cannot
+  // be taken: a double fault (Programming Reference, "Exceptions While
+  // Executing an Exception Handler").
+  const int curr = lowest_level(ipend);
+  if (curr >= 0 && curr <= IVG_EVX) {
+    s.seqstat = (s.seqstat & ~0x3Fu) | EXC_UNRECOVERABLE;
+    fault_excause_ = EXC_UNRECOVERABLE;
+    fault_pc_ = s.pc;
+    char msg[112];
+    std::snprintf(msg, sizeof msg, "double fault: exception 0x%02x (%s) at event level %d",
+                  excause, excause_name(excause), curr);
+    stop(StopReason::Fault, 1, msg);
+  }
+  s.retx = return_pc;
+  enter_event(IVG_EVX, curr < 0 ? kUser : curr);
+}
 
 void Cpu::excpt(unsigned n) {
-  if (n == 0 && env_ == Environment::Virtual && hooks_.syscall) {
-    if (hooks_.syscall(hooks_.context, *this)) return;
+  n &= 15;
+  if (!operating()) {
+    if (n == 0 && hooks_.syscall && hooks_.syscall(hooks_.syscall_context, *this)) return;
+    virtual_fault(uint8_t(n));
   }
-  raise_exception(uint8_t(EXC_SYS_EXCPT0 + (n & 15)));
+  // A service exception: the instruction completes and RETX points past it.
+  service_excause_ = int(n);
 }
 
 void Cpu::raise_software(unsigned n) {
   require_supervisor();
-  ilat |= 1u << (n & 15);
-}
-
-void Cpu::cli(unsigned d) {
-  require_supervisor();
-  set_dreg(d, imask);
-  imask = 0x1F & imask;
-}
-
-void Cpu::sti(unsigned d) {
-  require_supervisor();
-  imask = dreg(d) | 0x1F;
-}
-
-// Returns the active event of highest priority (lowest number), or -1.
-static int highest_active(uint32_t ipend) {
-  uint32_t active = ipend & ~0x10u;
-  if (!active) return -1;
-  return __builtin_ctz(active);
+  n &= 15;
+  if (n == IVG_IVHW) {
+    hardware_error(HWERR_RAISE_5);
+  } else {
+    latch(n);
+  }
 }
 
 void Cpu::return_from_event(unsigned kind) {
-  require_supervisor();
-  static constexpr uint8_t kLevel[] = {0xFF, IVG_EVX, IVG_NMI, IVG_EMU};
-  uint32_t target;
-  int level;
-  switch (kind) {
-    case 0:  // RTI: the highest-priority active interrupt
-      target = s.reti;
-      level = highest_active(ipend);
-      break;
-    case 1: target = s.retx; level = kLevel[1]; break;
-    case 2: target = s.retn; level = kLevel[2]; break;
-    default: target = s.rete; level = kLevel[3]; break;
+  static constexpr int kLevel[4] = {-1, IVG_EVX, IVG_NMI, IVG_EMU};
+  uint32_t* const ret[4] = {&s.reti, &s.retx, &s.retn, &s.rete};
+  kind &= 3;
+  if (!operating()) {
+    branch(*ret[kind]);
+    return;
   }
-  if (level >= 0) ipend &= ~(1u << level);
-  ipend &= ~0x10u;
-  s.supervisor = highest_active(ipend) >= 0;
+  ipend &= ~IPEND_EMU;
+  int curr = lowest_level(ipend);
+  if (curr < 0) raise_exception(EXC_ILLEGAL_SUPERVISOR);  // no return from user mode
+  const int ivg = kind == 0 ? curr : kLevel[kind];
+  // Each return belongs to its own level; RTI to none of EMU, NMI, EVX.
+  if (kind == 0 ? (curr == IVG_NMI || curr == IVG_EVX) : curr != ivg) {
+    raise_exception(EXC_ILLEGAL_SUPERVISOR);
+  }
+  const uint32_t target = kind == 0 ? s.reti : *ret[kind];
+  if (!(target & 1)) ipend &= ~(1u << ivg);  // bit 0 set: return to the same level
+  if (ivg >= IVG_IVHW || ivg == IVG_RST) ipend &= ~IPEND_IRPTEN;
   branch(target & ~1u);
+  update_mode(curr);
 }
 
-void Cpu::take_exception(uint8_t excause) {
-  if (env_ == Environment::Virtual && !evt[IVG_EVX]) {
-    stop(StopReason::Fault, 1, "unhandled exception");
+void Cpu::idle() {
+  if (!operating()) return;  // no events to wait for
+  if (timer_running_) {
+    cycle_delay = uint32_t(std::min<uint64_t>(timer_left_, 0xFFFFFFFF));  // warp to expiry
+    return;
   }
-  // An exception while servicing an exception or a higher event is a double
-  // fault (Programming Reference, "Exceptions While Executing an Exception
-  // Handler").
-  const int active = highest_active(ipend);
-  if (active >= 0 && active <= IVG_EVX) {
-    s.seqstat = (s.seqstat & ~0x3Fu) | EXC_UNRECOVERABLE;
-    stop(StopReason::Fault, 1, "double fault");
-  }
-  s.seqstat = (s.seqstat & ~0x3Fu) | excause;
-  // Service exceptions (EXCPT) return past the instruction; error
-  // exceptions return to the faulting instruction.
-  s.retx = excause < 0x10 ? next_sequential_pc() : s.pc;
-  ipend |= 1u << IVG_EVX;
-  s.supervisor = true;
-  s.pc = evt[IVG_EVX];
+  s.idle = true;
 }
 
-bool Cpu::service_events() {
-  if (!ilat) return false;
-  const uint32_t enabled = ilat & (imask | 0x1F);
-  if (!enabled) return false;
-  const int level = __builtin_ctz(enabled);
-  const int active = highest_active(ipend);
-  if (active >= 0 && active <= level) return false;
-  if (level >= IVG_IVHW && (ipend & 0x10)) return false;  // global disable
-  ilat &= ~(1u << level);
-  switch (level) {
-    case IVG_EMU: s.rete = s.pc; break;
-    case IVG_NMI: s.retn = s.pc; break;
-    case IVG_EVX: s.retx = s.pc; break;
-    default: s.reti = s.pc; break;
+uint32_t Cpu::cli() {
+  if (!operating()) return 0;
+  require_supervisor();
+  const uint32_t old = imask;
+  imask &= kUnmaskable;
+  return old;
+}
+
+void Cpu::sti(uint32_t mask) {
+  if (!operating()) return;
+  require_supervisor();
+  imask = (mask & kMaskable) | (imask & kUnmaskable);
+}
+
+void Cpu::push_reti() {
+  if (operating()) ipend &= ~IPEND_IRPTEN;
+}
+
+void Cpu::pop_reti() {
+  if (operating()) ipend |= IPEND_IRPTEN;
+}
+
+// --- core timer ------------------------------------------------------------
+// As the GNU simulator models it: once enabled (TMPWR and TMREN), TCOUNT
+// drops by TSCALE+1 every core clock; when it runs out TINT is set, TCOUNT
+// reloads from TPERIOD (TAUTORLD, and the timer runs on) or stays 0 (the
+// timer stops until re-enabled) and IVTMR is raised.
+
+namespace {
+uint32_t timer_scale(uint32_t tscale) { return (tscale & 0xFF) + 1; }
+uint64_t timer_ticks(uint32_t count, uint32_t scale) {
+  return count / scale + (count % scale ? 1 : 0);
+}
+}  // namespace
+
+void Cpu::timer_start() {
+  timer_running_ = true;
+  timer_left_ = timer_ticks(tcount, timer_scale(tscale));
+}
+
+void Cpu::tick_timer(uint64_t cycles) {
+  while (timer_running_ && cycles) {
+    const uint32_t scale = timer_scale(tscale);
+    if (cycles < timer_left_) {
+      timer_left_ -= cycles;
+      const uint64_t drop = uint64_t(scale) * cycles;
+      tcount = drop >= tcount ? 0 : tcount - uint32_t(drop);
+      return;
+    }
+    cycles -= timer_left_;
+    timer_left_ = 0;
+    timer_expire();
   }
-  ipend |= 1u << level;
-  if (level >= IVG_IVHW) ipend |= 0x10;
-  s.supervisor = true;
-  s.idle = false;
-  s.pc = evt[level];
-  return true;
+}
+
+void Cpu::timer_expire() {
+  tcntl |= TINT;
+  if (tcntl & TAUTORLD) {
+    tcount = tperiod;
+    timer_start();
+  } else {
+    tcount = 0;
+    timer_running_ = false;
+  }
+  raise_interrupt(IVG_IVTMR);
 }
 
 bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) {
   if (size != 4 || (addr & 3)) return false;
+  uint32_t value = 0;
+  if (write) std::memcpy(&value, data, 4);
   uint32_t* reg = nullptr;
+  if (addr >= kMmuBase && addr < kMmuEnd) {
+    const unsigned idx = (addr - kMmuBase) / 4;
+    if (write) {
+      switch (idx) {
+        case kSramBase:
+        case kDcplbStatus:
+        case kDcplbFaultAddr:
+        case kIcplbStatus:
+        case kIcplbFaultAddr:
+          return true;  // read-only
+        default:
+          break;
+      }
+      const bool known = idx == kDmemControl || idx == kImemControl || idx == kDtestCommand ||
+                         idx == kItestCommand || (idx >= kDcplbAddr && idx < kDcplbAddr + 16) ||
+                         (idx >= kDcplbData && idx < kDcplbData + 16) ||
+                         (idx >= kIcplbAddr && idx < kIcplbAddr + 16) ||
+                         (idx >= kIcplbData && idx < kIcplbData + 16) ||
+                         idx == kDtestData || idx == kDtestData + 1 || idx == kItestData ||
+                         idx == kItestData + 1;
+      if (known) mmu[idx] = value;
+      return true;
+    }
+    std::memcpy(data, &mmu[idx], 4);
+    return true;
+  }
   if (addr >= kEvt0 && addr < kEvt0 + 16 * 4) {
     reg = &evt[(addr - kEvt0) / 4];
   } else {
     switch (addr) {
       case kEvtOverride: reg = &evt_override; break;
-      case kImask: reg = &imask; break;
-      case kIpend: reg = &ipend; break;
-      case kIlat: reg = &ilat; break;
-      case kIprio: reg = &iprio; break;
-      case kTcntl: reg = &tcntl; break;
-      case kTperiod: reg = &tperiod; break;
-      case kTscale: reg = &tscale; break;
+      case kImask:
+        if (write) {
+          imask = (value & kMaskable) | (imask & kUnmaskable);
+          return true;
+        }
+        reg = &imask;
+        break;
+      case kIpend:
+        if (write) return true;  // read-only
+        reg = &ipend;
+        break;
+      case kIlat:
+        if (write) {
+          ilat &= ~(value & 0xFFEE);  // write 1 to clear, except EMU and IRPTEN
+          return true;
+        }
+        reg = &ilat;
+        break;
+      case kIprio:
+        if (write) {
+          iprio = value & kUnmaskable;
+          return true;
+        }
+        reg = &iprio;
+        break;
+      case kTcntl:
+        if (write) {
+          const bool was = (tcntl & (TMPWR | TMREN)) == (TMPWR | TMREN);
+          tcntl = value;  // TINT is sticky but not write-1-to-clear
+          const bool now = (tcntl & (TMPWR | TMREN)) == (TMPWR | TMREN);
+          if (now && !was) timer_start();
+          if (!now) timer_running_ = false;
+          return true;
+        }
+        reg = &tcntl;
+        break;
+      case kTperiod:
+        if (write) {
+          tperiod = tcount = value;  // writes are mirrored into TCOUNT
+          return true;
+        }
+        reg = &tperiod;
+        break;
+      case kTscale:
+        if (write) {
+          tscale = value;
+          if (timer_running_) timer_start();
+          return true;
+        }
+        reg = &tscale;
+        break;
       case kTcount: reg = &tcount; break;
-      case kDspid: reg = &dspid; break;
-      default: break;
+      case kDspid:
+        if (write) return true;
+        reg = &dspid;
+        break;
+      case kDbgstat:
+        if (write) return true;
+        reg = &dbgstat;
+        break;
+      default: return false;  // no register there: illegal access
     }
   }
-  static uint32_t scratch;
-  if (!reg) {
-    // Core MMRs without a model read as zero and ignore writes (for now).
-    reg = &scratch;
-    scratch = 0;
-  }
   if (write) {
-    uint32_t v;
-    std::memcpy(&v, data, 4);
-    if (reg == &ipend || reg == &dspid) return true;  // read-only
-    if (reg == &imask) v |= 0x1F;
-    *reg = v;
+    *reg = value;
   } else {
     std::memcpy(data, reg, 4);
   }
@@ -391,9 +862,31 @@ void Cpu::execute(const Bundle& b) {
   for (unsigned k = 0; k < b.count; ++k) {
     slot_ = k;
     cur_insn_ = &b.slot[k];
-    if (b.parallel && k > 0 && b.slot[k].len != 2) illegal_combination();
+    // Past the first slot only 16-bit instructions may issue.
+    if (b.parallel && k > 0 && (b.slot[k].iw0 & 0xC000) == 0xC000) illegal_combination();
     kSemantics[unsigned(b.slot[k].group)](*this, b.slot[k]);
   }
+}
+
+// Program flow after a completed bundle: hardware loops, then PC.
+void Cpu::finish_bundle(uint32_t pc, uint8_t len) {
+  uint32_t next = branched_ ? next_pc_ : pc + len;
+  if (!branched_) {
+    for (int n = 1; n >= 0; --n) {
+      if (s.lc[n] > 1 && pc == s.lb[n]) {
+        next = s.lt[n];
+        break;
+      }
+    }
+  }
+  // Every completed bundle at a loop bottom counts the loop down, even a
+  // taken branch; an exhausted inner loop lets the outer one count too.
+  for (int n = 1; n >= 0; --n) {
+    if (s.lc[n] && pc == s.lb[n]) {
+      if (--s.lc[n]) break;
+    }
+  }
+  s.pc = next;
 }
 
 StopReason Cpu::step() {
@@ -401,15 +894,18 @@ StopReason Cpu::step() {
     stop_requested_ = false;
     return StopReason::HostRequest;
   }
-  if (service_events()) return StopReason::None;
-  if (s.idle) return StopReason::Idle;
   const uint32_t pc = s.pc;
   try {
-    if (pc & 1) raise_exception(EXC_INSN_MISALIGNED);
+    if (service_events()) return StopReason::None;
+    if (s.idle) return StopReason::Idle;
+    // Hardware single step traps after each instruction below EVX.
+    const int level = current_ivg();
+    const bool single_step = operating() && (s.syscfg & SYSCFG_SSSTEP) && (level < 0 || level > 3);
     uint16_t words[4];
+    if (pc & 1) raise_exception(EXC_INSN_MISALIGNED);
     words[0] = fetch16(pc);
     unsigned available = 1;
-    if (is_32bit(words[0])) {
+    if ((words[0] & 0xC000) == 0xC000) {
       words[1] = fetch16(pc + 2);
       available = 2;
       if (is_multi_issue(words[0])) {
@@ -420,24 +916,36 @@ StopReason Cpu::step() {
     }
     const Bundle b = decode_bundle(words, available);
     branched_ = false;
+    service_excause_ = -1;
+    cycle_delay = 1;
     execute(b);
+    const uint32_t service_return = loop_next_pc();
     commit();
     ++stats_.bundles;
     stats_.instructions += b.count;
-    ++s.cycles;
-    uint32_t next = branched_ ? next_pc_ : pc + b.len;
-    // Zero-overhead loops: loop 1 has priority over loop 0.
-    for (int n = 1; n >= 0; --n) {
-      if (s.lc[n] && pc == s.lb[n]) {
-        if (!branched_ && s.lc[n] > 1) next = s.lt[n];
-        if (--s.lc[n]) break;
+    stats_.cycles += cycle_delay;
+    if (s.syscfg & SYSCFG_CCEN) s.cycles += cycle_delay;
+    finish_bundle(pc, b.len);
+    if (service_excause_ >= 0) {
+      // EXCPT completed: RETX is the instruction after it (the loop top when
+      // it closed a loop).
+      s.pc = pc;
+      take_exception(uint8_t(service_excause_), service_return);
+    } else if (single_step) {
+      const int now = current_ivg();
+      if (now < 0 || now > IVG_EVX) {
+        const uint32_t after = s.pc;
+        s.pc = pc;
+        take_exception(EXC_SINGLE_STEP, after);
       }
     }
-    s.pc = next;
+    tick_timer(cycle_delay);
   } catch (const CpuTrap& trap) {
     pending_count_ = 0;
     try {
-      take_exception(trap.excause);
+      // Error exceptions return to the faulting instruction.
+      s.pc = pc;
+      take_exception(trap.excause, pc);
     } catch (const CpuStop& stop) {
       exit_code_ = stop.exit_code;
       return stop.reason;

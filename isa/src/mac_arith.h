@@ -13,34 +13,32 @@ namespace orgsim::isa::mac {
 
 // The mmod field (M_* in include/opcode/bfin.h).
 enum Mode : unsigned {
-  kFrac = 0,    // signed fraction (default)
-  kS2RND = 1,   // signed fraction, scaled by 2 on extraction
-  kT = 2,       // signed fraction, truncated extraction
-  kW32 = 3,     // signed fraction, 32-bit accumulator saturation
-  kFU = 4,      // unsigned fraction
-  kTFU = 6,     // unsigned fraction, truncated
-  kIS = 8,      // signed integer
-  kISS2 = 9,    // signed integer, scaled by 2 on extraction
-  kIH = 11,     // signed integer, high half extracted
-  kIU = 12,     // unsigned integer
+  kFrac = 0,   // signed fraction (default)
+  kS2RND = 1,  // signed fraction, scaled by 2 on extraction
+  kT = 2,      // signed fraction, truncated extraction
+  kW32 = 3,    // signed fraction, 32-bit accumulator saturation
+  kFU = 4,     // unsigned fraction
+  kTFU = 6,    // unsigned fraction, truncated
+  kIS = 8,     // signed integer
+  kISS2 = 9,   // signed integer, scaled by 2 on extraction
+  kIH = 11,    // signed integer, high half extracted
+  kIU = 12,    // unsigned integer
 };
 
 constexpr bool in_set(unsigned mode, unsigned mask) { return (mask >> mode) & 1; }
 
 // Modes whose operands and accumulator are two's complement.
 constexpr bool is_signed(unsigned mode) {
-  return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kT | 1u << kS2RND | 1u << kISS2 |
-                          1u << kIH | 1u << kW32);
+  return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kT | 1u << kS2RND | 1u << kISS2 | 1u << kIH |
+                          1u << kW32);
 }
 // Modes a 32-bit (register pair) result can be extracted in.
 constexpr bool extracts_fullword(unsigned mode) {
-  return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kIU | 1u << kFU | 1u << kS2RND |
-                          1u << kISS2);
+  return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kIU | 1u << kFU | 1u << kS2RND | 1u << kISS2);
 }
 // Modes accepted by the multiply-to-register forms (is_macmod_pmove/hmove).
 constexpr bool pair_move_mode(unsigned mode) {
-  return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kFU | 1u << kS2RND | 1u << kISS2 |
-                          1u << kIU);
+  return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kFU | 1u << kS2RND | 1u << kISS2 | 1u << kIU);
 }
 constexpr bool half_move_mode(unsigned mode) {
   return in_set(mode, 1u << kFrac | 1u << kIS | 1u << kFU | 1u << kIU | 1u << kT | 1u << kTFU |
@@ -115,38 +113,29 @@ constexpr uint32_t extract(uint64_t v, unsigned mode, bool mixed, bool fullword,
   if (fullword) {
     switch (mode) {
       case kIU:
-      case kFU:
-        return mixed ? sat_s32(v, ov) : sat_u32(v, ov);
+      case kFU: return mixed ? sat_s32(v, ov) : sat_u32(v, ov);
       case kS2RND:
-      case kISS2:
-        return sat_s32(v << 1, ov);
+      case kISS2: return sat_s32(v << 1, ov);
       default:  // kFrac, kIS
         return sat_s32(v, ov);
     }
   }
   switch (mode) {
-    case kIS:
-      return sat_s16(v, ov);
-    case kFU:
-      return mixed ? sat_s16(round16(v, biased), ov) : sat_u16(round16(v, biased), ov);
-    case kIU:
-      return mixed ? sat_s16(v, ov) : sat_u16(v, ov);
-    case kT:
-      return sat_s16(trunc16(v), ov);
-    case kTFU:
-      return mixed ? sat_s16(trunc16(v), ov) : sat_u16(trunc16(v), ov);
-    case kS2RND:
-      return sat_s16(round16(v << 1, biased), ov);
-    case kISS2:
-      return sat_s16(v << 1, ov);
+    case kIS: return sat_s16(v, ov);
+    case kFU: return mixed ? sat_s16(round16(v, biased), ov) : sat_u16(round16(v, biased), ov);
+    case kIU: return mixed ? sat_s16(v, ov) : sat_u16(v, ov);
+    case kT: return sat_s16(trunc16(v), ov);
+    case kTFU: return mixed ? sat_s16(trunc16(v), ov) : sat_u16(trunc16(v), ov);
+    case kS2RND: return sat_s16(round16(v << 1, biased), ov);
+    case kISS2: return sat_s16(v << 1, ov);
     default:  // kFrac, kW32, kIH
       return sat_s16(round16(v, biased), ov);
   }
 }
 
-constexpr uint64_t kAccMax = 0x7FFFFFFFFFull;              // 2^39 - 1
-constexpr uint64_t kAccMin = 0xFFFFFF8000000000ull;        // -2^39
-constexpr uint64_t kAccUMax = 0xFFFFFFFFFFull;             // 2^40 - 1
+constexpr uint64_t kAccMax = 0x7FFFFFFFFFull;        // 2^39 - 1
+constexpr uint64_t kAccMin = 0xFFFFFF8000000000ull;  // -2^39
+constexpr uint64_t kAccUMax = 0xFFFFFFFFFFull;       // 2^40 - 1
 
 // Saturates an accumulation result to what the accumulator keeps in `mode`.
 // `old_sign` is bit 39 of the accumulator before the operation: W32 mode
@@ -165,8 +154,7 @@ constexpr uint64_t saturate_acc(uint64_t acc, unsigned mode, bool mixed, bool ol
   };
   switch (mode) {
     case kTFU:
-    case kFU:
-      return mixed ? clamp_s40(acc) : clamp_u40(acc);
+    case kFU: return mixed ? clamp_s40(acc) : clamp_u40(acc);
     case kIU:
       if (mixed) {
         acc &= kAccUMax;

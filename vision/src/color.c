@@ -1,11 +1,11 @@
 #include "orgsim/vision/color.h"
 
 /* BT.601 studio-swing coefficients in Q14 (round(c * 16384)). */
-#define CY 19071   /* 1.164383 */
+#define CY 19077   /* 1.164383 */
 #define CVR 26149  /* 1.596027 */
-#define CUG 6406   /* 0.391762 */
+#define CUG 6419   /* 0.391762 */
 #define CVG 13320  /* 0.812968 */
-#define CUB 33063  /* 2.017232 (does not fit int16; U*CUB still fits 32 bit) */
+#define CUB 33050  /* 2.017232 (does not fit int16; U*CUB still fits 32 bit) */
 #define QSHIFT 14
 #define QHALF (1 << (QSHIFT - 1))
 

@@ -1,0 +1,337 @@
+// orgsim-run: runs a Blackfin ELF program on the instruction-set simulator,
+// standalone, like the GNU simulator's `bfin-elf-run`.
+//
+//   orgsim-run [--environment virtual|operating] [--model bf537]
+//              [--sandbox DIR] [--trace FILE] [--max-insns N] prog.elf [args...]
+//
+// The program's stdout/stderr are the simulator's; its exit status is the
+// simulator's. Runs that end otherwise report on stderr and exit with:
+//   125  bad command line          126  program cannot be loaded
+//   131  IDLE with nothing that can ever wake the core
+//   132  illegal instruction or illegal instruction combination
+//   133  unhandled EXCPT, single step or emulation event
+//   134  double fault (an exception in an exception handler)
+//   135  misaligned data access or instruction fetch
+//   139  access violation: unmapped memory, protection, supervisor resource
+//   152  --max-insns reached (runaway program)
+//   128+N  the program sent itself signal N (kill(getpid(), N), e.g. abort())
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "orgsim/isa/cpu.h"
+#include "orgsim/isa/disasm.h"
+#include "orgsim/isa/elf.h"
+#include "orgsim/isa/memory.h"
+#include "orgsim/isa/syscalls.h"
+
+namespace {
+
+using namespace orgsim::isa;
+
+constexpr int kExitUsage = 125, kExitLoad = 126, kExitIdle = 131, kExitIllegal = 132,
+              kExitTrap = 133, kExitDoubleFault = 134, kExitMisaligned = 135,
+              kExitAccess = 139, kExitRunaway = 152;
+
+// BF537 memory map as the GNU simulator builds it (sim/bfin/machs.c).
+constexpr uint32_t kSdramSize = 128 * 1024 * 1024;  // "memory-size" default, at 0
+constexpr uint32_t kScratch = 0xFFB00000, kScratchSize = 0x1000;
+
+struct Options {
+  Environment env = Environment::Virtual;
+  std::string model = "bf537";
+  std::string sandbox;
+  std::string trace;
+  uint64_t max_insns = 0;  // 0: no limit
+  std::vector<std::string> argv;  // program and its arguments
+};
+
+void usage(std::FILE* out) {
+  std::fprintf(out,
+               "usage: orgsim-run [--environment virtual|operating] [--model bf537]\n"
+               "                  [--sandbox DIR] [--trace FILE] [--max-insns N]\n"
+               "                  prog.elf [args...]\n");
+}
+
+bool parse_args(int argc, char** argv, Options* o) {
+  int k = 1;
+  for (; k < argc; ++k) {
+    std::string a = argv[k];
+    if (a == "--") {
+      ++k;
+      break;
+    }
+    if (a.rfind("--", 0) != 0) break;
+    std::string value;
+    const size_t eq = a.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = a.substr(eq + 1);
+      a = a.substr(0, eq);
+    }
+    if (a == "--help") {
+      usage(stdout);
+      std::exit(0);
+    }
+    auto need = [&]() -> bool {
+      if (inline_value) return true;
+      if (k + 1 >= argc) {
+        std::fprintf(stderr, "orgsim-run: %s needs a value\n", a.c_str());
+        return false;
+      }
+      value = argv[++k];
+      return true;
+    };
+    if (a == "--environment") {
+      if (!need()) return false;
+      if (value == "virtual") {
+        o->env = Environment::Virtual;
+      } else if (value == "operating") {
+        o->env = Environment::Operating;
+      } else {
+        std::fprintf(stderr, "orgsim-run: unknown environment '%s'\n", value.c_str());
+        return false;
+      }
+    } else if (a == "--model") {
+      if (!need()) return false;
+      if (value != "bf537" && value != "bf534" && value != "bf536") {
+        std::fprintf(stderr, "orgsim-run: unsupported model '%s' (bf537 only)\n", value.c_str());
+        return false;
+      }
+      o->model = value;
+    } else if (a == "--sandbox") {
+      if (!need()) return false;
+      o->sandbox = value;
+    } else if (a == "--trace") {
+      if (!need()) return false;
+      o->trace = value;
+    } else if (a == "--max-insns") {
+      if (!need()) return false;
+      char* end = nullptr;
+      o->max_insns = std::strtoull(value.c_str(), &end, 0);
+      if (!end || *end) {
+        std::fprintf(stderr, "orgsim-run: bad --max-insns '%s'\n", value.c_str());
+        return false;
+      }
+    } else {
+      std::fprintf(stderr, "orgsim-run: unknown option %s\n", a.c_str());
+      return false;
+    }
+  }
+  for (; k < argc; ++k) o->argv.push_back(argv[k]);
+  if (o->argv.empty()) {
+    std::fprintf(stderr, "orgsim-run: no program given\n");
+    return false;
+  }
+  return true;
+}
+
+// The on-chip system MMR stubs the GNU simulator maps as plain storage on
+// the BF537 (timer, SPORT and port-mux blocks it does not model).
+struct SystemMmrs {
+  struct Stub {
+    uint32_t base, size;
+    uint8_t bytes[0x60];
+  };
+  Stub stubs[4] = {{0xFFC00680, 0x0C, {}}, {0xFFC00800, 0x60, {}}, {0xFFC00900, 0x60, {}},
+                   {0xFFC03200, 0x10, {}}};
+
+  static AccessResult access(void* context, uint32_t addr, void* data, unsigned size,
+                             bool write, uint32_t*) {
+    auto* self = static_cast<SystemMmrs*>(context);
+    for (Stub& st : self->stubs) {
+      if (addr >= st.base && addr - st.base + size <= st.size) {
+        uint8_t* p = st.bytes + (addr - st.base);
+        if (write) {
+          std::memcpy(p, data, size);
+        } else {
+          std::memcpy(data, p, size);
+        }
+        return AccessResult::Ok;
+      }
+    }
+    return AccessResult::Unmapped;  // no device: the core raises an exception
+  }
+};
+
+void map_memory(Memory& mem, Environment env) {
+  mem.map_ram(0, kSdramSize);
+  mem.map_ram(kScratch, kScratchSize);
+  if (env == Environment::Operating) {
+    mem.map_ram(0xFF800000, 0x8000);   // L1 data bank A (SRAM + cache ways)
+    mem.map_ram(0xFF900000, 0x8000);   // L1 data bank B
+    mem.map_ram(0xFFA00000, 0x14000);  // L1 instruction A, B and cache
+  }
+  // The GNU simulator leaves an EMUEXCPT at 0 (a jump to 0 stops there).
+  const uint16_t emuexcpt = 0x0025;
+  mem.write_block(0, &emuexcpt, 2);
+}
+
+void console(void*, const char* text, size_t len) { std::fwrite(text, 1, len, stdout); }
+
+std::string bundle_text(Memory& mem, uint32_t pc, unsigned* length) {
+  uint16_t words[5] = {};
+  unsigned count = 0;
+  while (count < 5 && mem.read_block(pc + 2 * count, &words[count], 2)) ++count;
+  std::string text = disassemble(words, count, pc, length);
+  char hex[48];
+  std::string raw;
+  const unsigned n = std::min<unsigned>(*length / 2, count);
+  for (unsigned k = 0; k < n; ++k) {
+    std::snprintf(hex, sizeof hex, "%s%04x", k ? " " : "", words[k]);
+    raw += hex;
+  }
+  if (n == 0) raw = "(unreadable)";
+  return raw + "  " + text;
+}
+
+void dump_registers(std::FILE* out, const Cpu& cpu) {
+  const CpuState& s = cpu.state();
+  static const char* const kNames[16] = {"R0", "R1", "R2", "R3", "R4", "R5", "R6", "R7",
+                                         "P0", "P1", "P2", "P3", "P4", "P5", "SP", "FP"};
+  for (unsigned k = 0; k < 16; ++k) {
+    std::fprintf(out, "  %-3s %08x%s", kNames[k], s.dpreg[k], k % 4 == 3 ? "\n" : "");
+  }
+  for (unsigned k = 0; k < 4; ++k) {
+    std::fprintf(out, "  I%u  %08x  M%u  %08x  B%u  %08x  L%u  %08x\n", k, s.i[k], k, s.m[k], k,
+                 s.b[k], k, s.l[k]);
+  }
+  std::fprintf(out, "  A0  %02x%08x  A1  %02x%08x  ASTAT %08x  RETS %08x\n", s.ax[0] & 0xFF,
+               s.aw[0], s.ax[1] & 0xFF, s.aw[1], s.astat.pack(), s.rets);
+  std::fprintf(out, "  LC0 %08x  LT0 %08x  LB0 %08x  LC1 %08x  LT1 %08x  LB1 %08x\n", s.lc[0],
+               s.lt[0], s.lb[0], s.lc[1], s.lt[1], s.lb[1]);
+  std::fprintf(out, "  RETI %08x  RETX %08x  RETN %08x  RETE %08x  USP %08x\n", s.reti, s.retx,
+               s.retn, s.rete, s.usp);
+  std::fprintf(out, "  SEQSTAT %08x  SYSCFG %08x  IPEND %04x  IMASK %04x  ILAT %04x\n",
+               s.seqstat, s.syscfg, cpu.ipend, cpu.imask, cpu.ilat);
+}
+
+int fault_exit_code(uint8_t excause) {
+  if (excause < 0x10 || excause == EXC_SINGLE_STEP) return kExitTrap;
+  switch (excause) {
+    case EXC_UNDEF_INSN:
+    case EXC_ILLEGAL_COMBINATION: return kExitIllegal;
+    case EXC_UNRECOVERABLE: return kExitDoubleFault;
+    case EXC_DATA_MISALIGNED:
+    case EXC_INSN_MISALIGNED: return kExitMisaligned;
+    default: return kExitAccess;
+  }
+}
+
+void report(Cpu& cpu, const ElfImage& image, const char* what, uint32_t pc) {
+  std::fflush(stdout);
+  unsigned length = 2;
+  const std::string text = bundle_text(cpu.mem, pc, &length);
+  const std::string where = describe_address(image, pc);
+  std::fprintf(stderr, "orgsim-run: %s at PC 0x%08x%s%s%s\n", what, pc, where.empty() ? "" : " <",
+               where.c_str(), where.empty() ? "" : ">");
+  std::fprintf(stderr, "  insn: %s\n", text.c_str());
+  dump_registers(stderr, cpu);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  if (!parse_args(argc, argv, &opt)) {
+    usage(stderr);
+    return kExitUsage;
+  }
+  ElfImage image;
+  std::string error;
+  if (!read_elf_file(opt.argv[0], &image, &error)) {
+    std::fprintf(stderr, "orgsim-run: %s\n", error.c_str());
+    return kExitLoad;
+  }
+
+  Memory mem;
+  map_memory(mem, opt.env);
+  if (!load_elf(image, mem, &error)) {
+    std::fprintf(stderr, "orgsim-run: %s: %s\n", opt.argv[0].c_str(), error.c_str());
+    return kExitLoad;
+  }
+
+  Cpu cpu(mem);
+  cpu.set_environment(opt.env);
+  cpu.reset(image.entry);
+  SystemMmrs system_mmrs;
+  cpu.hooks().context = &system_mmrs;
+  cpu.hooks().system_mmr = &SystemMmrs::access;
+  cpu.hooks().console = console;
+  // The stack starts at the top of SDRAM, in every mode (interp.c).
+  cpu.s.sp() = kSdramSize;
+  cpu.ksp = kSdramSize;
+  cpu.s.usp = kSdramSize;
+
+  HostSyscalls syscalls(opt.argv, opt.sandbox);
+  if (!syscalls.ok()) {
+    std::fprintf(stderr, "orgsim-run: %s\n", syscalls.error().c_str());
+    return kExitUsage;
+  }
+  if (opt.env == Environment::Virtual) {
+    syscalls.attach(cpu);
+  } else {
+    // Bare metal gets its command line as a string in scratch SRAM, R0
+    // pointing at it, as Linux expects from a boot loader.
+    std::string cmdline;
+    for (size_t k = 1; k < opt.argv.size(); ++k) cmdline += opt.argv[k] + " ";
+    if (cmdline.size() >= kScratchSize) cmdline.resize(kScratchSize - 1);
+    mem.write_block(kScratch, cmdline.c_str(), uint32_t(cmdline.size() + 1));
+    cpu.s.r(0) = kScratch;
+  }
+
+  std::FILE* trace = nullptr;
+  if (!opt.trace.empty()) {
+    trace = opt.trace == "-" ? stderr : std::fopen(opt.trace.c_str(), "w");
+    if (!trace) {
+      std::fprintf(stderr, "orgsim-run: cannot write %s\n", opt.trace.c_str());
+      return kExitUsage;
+    }
+    syscalls.set_trace(trace);
+  }
+
+  StopReason why = StopReason::None;
+  uint64_t steps = 0;
+  while (why == StopReason::None) {
+    if (opt.max_insns && steps >= opt.max_insns) {
+      why = StopReason::InsnLimit;
+      break;
+    }
+    if (trace) {
+      unsigned length = 2;
+      const std::string text = bundle_text(mem, cpu.s.pc, &length);
+      std::fprintf(trace, "%08x  %s\n", cpu.s.pc, text.c_str());
+    }
+    why = cpu.step();
+    ++steps;
+  }
+  std::fflush(stdout);
+  if (trace && trace != stderr) std::fclose(trace);
+
+  switch (why) {
+    case StopReason::Exited: return cpu.exit_code() & 0xFF;
+    case StopReason::Killed:
+      std::fprintf(stderr, "orgsim-run: %s\n", cpu.stop_message().c_str());
+      return 128 + (cpu.exit_code() & 0x7F);
+    case StopReason::InsnLimit:
+      report(cpu, image, "instruction limit reached (runaway program)", cpu.s.pc);
+      return kExitRunaway;
+    case StopReason::Idle:
+      report(cpu, image, "IDLE with nothing that can wake the core", cpu.s.pc);
+      return kExitIdle;
+    case StopReason::Fault: {
+      const std::string what = cpu.stop_message();
+      report(cpu, image, what.c_str(), cpu.fault_pc());
+      return fault_exit_code(cpu.fault_excause());
+    }
+    case StopReason::Breakpoint:
+      report(cpu, image, "breakpoint", cpu.s.pc);
+      return kExitTrap;
+    default:
+      report(cpu, image, "stopped", cpu.s.pc);
+      return kExitTrap;
+  }
+}

@@ -1,0 +1,21 @@
+/* Private helpers shared by the vision sources. */
+#ifndef ORGSIM_VISION_INTERNAL_H
+#define ORGSIM_VISION_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define OSV_ALIGN_SLACK 8
+
+static inline int32_t osv_iabs(int32_t v) { return v < 0 ? -v : v; }
+static inline int32_t osv_imin(int32_t a, int32_t b) { return a < b ? a : b; }
+static inline int32_t osv_imax(int32_t a, int32_t b) { return a > b ? a : b; }
+static inline size_t osv_align4(size_t n) { return (n + 3u) & ~(size_t)3u; }
+static inline size_t osv_align8(size_t n) { return (n + 7u) & ~(size_t)7u; }
+/* Round a scratch pointer up to 8 bytes (callers budget OSV_ALIGN_SLACK). */
+static inline uint8_t *osv_align_ptr(void *p) {
+  uintptr_t u = (uintptr_t)p;
+  return (uint8_t *)((u + 7u) & ~(uintptr_t)7u);
+}
+
+#endif
