@@ -49,3 +49,10 @@ add_subdirectory(isa/objdump_compare)
 
 # C programs run under orgsim-run and the reference simulator.
 add_subdirectory(diff)
+
+# Bad-input handling of orgsim-run (tests/robustness) and, with
+# ORGSIM_FUZZ=ON (clang), the libFuzzer targets and their smoke runs.
+add_subdirectory(robustness)
+if(ORGSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

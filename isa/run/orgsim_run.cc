@@ -15,6 +15,8 @@
 //   139  access violation: unmapped memory, protection, supervisor resource
 //   152  --max-insns reached (runaway program)
 //   128+N  the program sent itself signal N (kill(getpid(), N), e.g. abort())
+#include <sys/mman.h>
+
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -157,8 +159,16 @@ struct SystemMmrs {
   }
 };
 
+// SDRAM comes from the kernel's lazily zeroed pages: a short test touches
+// a few of its 128 MB.
 void map_memory(Memory& mem, Environment env) {
-  mem.map_ram(0, kSdramSize);
+  void* sdram = mmap(nullptr, kSdramSize, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (sdram == MAP_FAILED) {
+    mem.map_ram(0, kSdramSize);
+  } else {
+    mem.map_direct(0, kSdramSize, static_cast<uint8_t*>(sdram));
+  }
   mem.map_ram(kScratch, kScratchSize);
   if (env == Environment::Operating) {
     mem.map_ram(0xFF800000, 0x8000);   // L1 data bank A (SRAM + cache ways)

@@ -48,6 +48,8 @@ void set_v(Cpu& cpu, bool v) {
 }  // namespace
 
 void exec_dsp32mac(Cpu& cpu, const Insn& insn) {
+  // MNOP: no unit in use and the h10/h00 bits clear (dst/src are ignored).
+  if ((insn.iw0 & 0xF7FF) == 0xC003 && (insn.iw1 & 0xFE00) == 0x1800) return;
   const MacFields f(insn);
   const bool mac1 = f.w1 || f.op1 != 3;
   const bool mac0 = f.w0 || f.op0 != 3;

@@ -13,8 +13,6 @@ using isa::StopReason;
 
 namespace {
 
-constexpr uint32_t kHandler = test::AsmMachine::kCodeBase + 0x1000;
-
 class DspMac : public ::testing::Test {
  protected:
   // Loads `source` and resets the core; tests then preset state and step.
@@ -30,15 +28,15 @@ class DspMac : public ::testing::Test {
   void load_bytes(const std::vector<uint8_t>& code) {
     m.mem.write_block(test::AsmMachine::kCodeBase, code.data(), uint32_t(code.size()));
     m.cpu.reset(test::AsmMachine::kCodeBase);
-    m.cpu.evt[isa::IVG_EVX] = kHandler;
   }
   // Runs `bundles` bundles; they must all complete.
   void run(unsigned bundles = 1) { ASSERT_EQ(m.cpu.run(bundles), StopReason::InsnLimit); }
-  // Runs one bundle and expects it to raise EXCAUSE `cause`.
+  // Runs one bundle and expects it to raise EXCAUSE `cause` (a fault in the
+  // virtual environment) without completing.
   void expect_exception(uint8_t cause) {
-    m.cpu.run(1);
-    EXPECT_EQ(s.pc, kHandler);
-    EXPECT_EQ(s.seqstat & 0x3F, cause);
+    EXPECT_EQ(m.cpu.run(1), StopReason::Fault);
+    EXPECT_EQ(m.cpu.fault_excause(), cause);
+    EXPECT_EQ(s.pc, test::AsmMachine::kCodeBase);
   }
   void set_acc(unsigned n, uint64_t v40) { s.set_acc(n, int64_t(v40 << 24) >> 24); }
   uint64_t acc(unsigned n) const { return uint64_t(s.acc(n)) & 0xFFFFFFFFFFull; }
@@ -370,7 +368,7 @@ TEST_F(DspMac, IllegalForms) {
     const char* what;
     uint16_t iw0, iw1;
   } cases[] = {
-      {"mac: no MAC unit in use", 0xC003, 0x1800},
+      {"mac: no MAC unit in use", 0xC003, 0x1A00},
       {"mac: W32 with a register destination", 0xC060, 0x2000},
       {"mac: undefined mode 5", 0xC0A3, 0x0000},
       {"mac: P with mode T", 0xC04B, 0x0000},
@@ -388,6 +386,20 @@ TEST_F(DspMac, IllegalForms) {
     expect_exception(isa::EXC_UNDEF_INSN);
     EXPECT_EQ(acc(0), 0x1234u);
   }
+}
+
+TEST_F(DspMac, MnopDoesNothing) {
+  load("MNOP || R1 = [P0] || NOP;");
+  s.p(0) = test::AsmMachine::kDataBase;
+  m.mem.write_block(test::AsmMachine::kDataBase, "\x78\x56\x34\x12", 4);
+  set_acc(0, 0x1234);
+  run();
+  EXPECT_EQ(s.r(1), 0x12345678u);
+  EXPECT_EQ(acc(0), 0x1234u);
+  EXPECT_EQ(s.pc, test::AsmMachine::kCodeBase + 8);
+  load_words({0xC003, 0x19FF});  // lone MNOP; dst/src bits are don't-care
+  run();
+  EXPECT_EQ(s.pc, test::AsmMachine::kCodeBase + 4);
 }
 
 TEST_F(DspMac, LegalEncodingsOfTheIllegalTable) {

@@ -23,8 +23,8 @@ long long ref_harris_at(const cv::Mat &g, int x, int y, int block, int k_q16) {
       int iy = (p(j + 1, i - 1) - p(j - 1, i - 1)) + 2 * (p(j + 1, i) - p(j - 1, i)) + (p(j + 1, i + 1) - p(j - 1, i + 1));
       a += (long long)ix * ix; c += (long long)iy * iy; b += (long long)ix * iy;
     }
-  long long tr = a + c;
-  return a * c - b * b - ((tr * tr * k_q16) >> 16);
+  __int128 tr = a + c;
+  return (long long)((__int128)a * c - (__int128)b * b - ((tr * tr * k_q16) >> 16));
 }
 
 // Exact against the integer reference (interior), zero in the margin.
@@ -41,6 +41,23 @@ TEST(VisionFeatures, HarrisResponseExactVsIntegerReference) {
         long long want = inner ? (ref_harris_at(small, x, y, block, 2621) >> shift) : 0;
         want = std::min<long long>(INT32_MAX, std::max<long long>(INT32_MIN, want));
         ASSERT_EQ(r.at<int>(y, x), want) << x << "," << y << " block " << block;
+      }
+  }
+}
+
+// Extreme case for the 64-bit arithmetic: black/white checkerboard,
+// largest block, k = 1.
+TEST(VisionFeatures, HarrisResponseNoOverflowAtExtremes) {
+  cv::Mat g(40, 40, CV_8UC1);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) g.at<uchar>(y, x) = ((x / 2 + y / 2) & 1) ? 255 : 0;
+  for (int k : {2621, 65536}) {
+    cv::Mat r = my_harris(g, 15, k, 24);
+    for (int y = 8; y < 32; ++y)
+      for (int x = 8; x < 32; ++x) {
+        long long want = ref_harris_at(g, x, y, 15, k) >> 24;
+        want = std::min<long long>(INT32_MAX, std::max<long long>(INT32_MIN, want));
+        ASSERT_EQ(r.at<int>(y, x), want) << x << "," << y << " k " << k;
       }
   }
 }

@@ -90,7 +90,9 @@ TEST(VisionGradient, CannyExactVsOpenCV) {
         cv::Canny(g, ref, t[0], t[1], 3, l2);
         cv::Mat mine = my_canny(g, t[0], t[1], l2);
         EXPECT_EQ(vt::diff(mine, ref).count, 0) << g.size() << " " << t[0] << "/" << t[1] << " l2=" << l2;
-        if (g.total() > 10000) EXPECT_GT(cv::countNonZero(ref), 500);  // not vacuous
+        if (g.total() > 10000) {
+          EXPECT_GT(cv::countNonZero(ref), 500);  // not vacuous
+        }
       }
     }
   }

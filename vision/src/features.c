@@ -22,7 +22,8 @@ int osv_harris_response(const osv_u8 *src, const osv_s32 *resp, int32_t block, i
                         void *scratch, size_t scratch_bytes) {
   if (!src || !resp || !src->data || !resp->data || src->width <= 0 || src->height <= 0) return OSV_ERR_ARG;
   if (resp->width != src->width || resp->height != src->height) return OSV_ERR_SIZE;
-  if (block < 1 || block > 15 || !(block & 1) || shift < 0 || shift > 62) return OSV_ERR_ARG;
+  if (block < 1 || block > 15 || !(block & 1) || shift < 0 || shift > 62 || k_q16 < 0 || k_q16 > 65536)
+    return OSV_ERR_ARG;
   int32_t w = src->width, h = src->height;
   if (!scratch || scratch_bytes < osv_harris_scratch_bytes(w, h)) return OSV_ERR_SCRATCH;
   int32_t *sxx = (int32_t *)osv_align_ptr(scratch);
@@ -64,8 +65,10 @@ int osv_harris_response(const osv_u8 *src, const osv_s32 *resp, int32_t block, i
         size_t o = (size_t)j * w + x;
         a += sxx[o]; c += syy[o]; b += sxy[o];
       }
-      int64_t tr = a + c;
-      int64_t rr = a * c - b * b - ((tr * tr * k_q16) >> 16);
+      /* floor(tr^2 * k / 2^16) without overflowing 64 bits */
+      uint64_t t2 = (uint64_t)((a + c) * (a + c));
+      int64_t kt = (int64_t)((t2 >> 16) * (uint64_t)k_q16 + (((t2 & 0xffffu) * (uint64_t)k_q16) >> 16));
+      int64_t rr = a * c - b * b - kt;
       out[x] = sat32(rr >> shift);
     }
   }

@@ -45,7 +45,7 @@ int osv_horn_schunck(const osv_u8 *f0, const osv_u8 *f1, const osv_hs_params *p,
                      const osv_s32 *v, void *scratch, size_t scratch_bytes) {
   if (!f0 || !f1 || !p || !u || !v || !f0->data || !f1->data || !u->data || !v->data) return OSV_ERR_ARG;
   int32_t w = f0->width, h = f0->height;
-  if (w <= 0 || h <= 0 || p->scale < 1 || p->scale > 1000000 || p->alpha2 < 1 || p->iterations < 0)
+  if (w <= 0 || h <= 0 || p->scale < 1 || p->scale > 100000 || p->alpha2 < 1 || p->iterations < 0)
     return OSV_ERR_ARG;
   if (f1->width != w || f1->height != h || u->width != w || u->height != h || v->width != w || v->height != h)
     return OSV_ERR_SIZE;

@@ -27,6 +27,7 @@ static int flood(const osv_u8 *src, const osv_u16 *labels, int mode, int conn, i
   int32_t w = src->width, h = src->height;
   if (w > 65535 || h > 65535 || (int64_t)w * h > ((int64_t)1 << 23)) return OSV_ERR_ARG;
   if (thr < 0) return OSV_ERR_ARG;
+  if (thr > 255) thr = 255; /* same decisions; keeps thr * n inside int32 */
   if ((regions || blobs) && cap < 1) return OSV_ERR_ARG;
   if (!scratch || scratch_bytes < osv_region_grow_scratch_bytes(w, h)) return OSV_ERR_SCRATCH;
   uint32_t *queue = (uint32_t *)osv_align_ptr(scratch);

@@ -162,7 +162,8 @@ class Builder:
                 # assembler mode, then bfin-elf-as.
                 pre = base + ".i"
                 cmds = [[self.tools["cpp"], "-x", "assembler-with-cpp", "-undef", "-D__bfin__",
-                         "-D__BFIN__", "-D__ASSEMBLER__", "-I" + self.suite]
+                         "-D__BFIN__", "-D__ADSPLPBLACKFIN__", "-D__ASSEMBLER__",
+                         "-I" + self.suite]
                         + ["-I" + d for d in self.tools.get("cpp_includes", [])]
                         + [src, "-o", pre],
                         [self.tools["as"]] + as_opts + ["-o", obj, pre]]

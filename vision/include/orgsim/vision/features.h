@@ -11,9 +11,10 @@ extern "C" {
 /* Harris response R = det(M) - k trace(M)^2 with M the block x block
  * (odd, 1..15) box sum of [Ix^2 IxIy; IxIy Iy^2], Ix/Iy the 3x3 Sobel
  * gradients. Exact integer arithmetic: M in int32, R in int64 with k in
- * Q16 (k = k_q16 / 65536; 0.04 -> 2621); resp = R >> shift, saturated to
- * int32. Pixels closer than block/2 + 1 to the view border get 0 (their
- * window would need gradients that depend on a border rule). */
+ * Q16 (k = k_q16 / 65536, 0..65536; 0.04 -> 2621; floor(k tr^2) exact);
+ * resp = R >> shift, saturated to int32. Pixels closer than block/2 + 1
+ * to the view border get 0 (their window would need gradients that depend
+ * on a border rule). */
 size_t osv_harris_scratch_bytes(int32_t width, int32_t height);
 int osv_harris_response(const osv_u8 *src, const osv_s32 *resp, int32_t block, int32_t k_q16, int32_t shift,
                         void *scratch, size_t scratch_bytes);

@@ -9,7 +9,7 @@ extern "C" {
 #endif
 
 typedef struct {
-  int32_t scale;      /* flow values are stored multiplied by this (thesis: 10000) */
+  int32_t scale;      /* flow values are stored multiplied by this, 1..100000 (thesis: 10000) */
   int32_t alpha2;     /* alpha^2, grey levels^2, >= 1 (smoothness weight) */
   int32_t iterations; /* Jacobi iterations, >= 0 */
 } osv_hs_params;

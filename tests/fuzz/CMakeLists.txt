@@ -1,0 +1,54 @@
+# libFuzzer targets for the ISS (ORGSIM_FUZZ=ON, clang only). See docs/fuzzing.md.
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DORGSIM_FUZZ=ON \
+#       -DORGSIM_CROSS=OFF -DORGSIM_WITH_SYSTEMC=OFF
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ORGSIM_FUZZ needs clang: configure with CC=clang CXX=clang++")
+endif()
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+# The ISS sources again, instrumented for coverage and the sanitizers (the
+# regular orgsim_isa keeps the flags of the rest of the build).
+set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+get_target_property(isa_sources orgsim_isa SOURCES)
+get_target_property(isa_dir orgsim_isa SOURCE_DIR)
+set(isa_fuzz_sources)
+foreach(src ${isa_sources})
+  if(NOT IS_ABSOLUTE ${src})
+    set(src ${isa_dir}/${src})
+  endif()
+  list(APPEND isa_fuzz_sources ${src})
+endforeach()
+add_library(orgsim_isa_fuzz STATIC ${isa_fuzz_sources} fuzz_harness.cc)
+target_include_directories(orgsim_isa_fuzz PUBLIC ${isa_dir}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(orgsim_isa_fuzz PUBLIC ${fuzz_sanitizers} -fsanitize=fuzzer-no-link
+                       -fno-omit-frame-pointer -g -O1)
+target_link_options(orgsim_isa_fuzz PUBLIC -fsanitize=fuzzer,address,undefined)
+
+set(ORGSIM_FUZZ_TARGETS fuzz_execute fuzz_elf)
+foreach(name ${ORGSIM_FUZZ_TARGETS})
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE orgsim_isa_fuzz)
+endforeach()
+
+# Seed corpora, generated from the GNU sim test suite (assembled and linked
+# with the bfin-elf toolchain) plus a few built-in programs; never committed.
+set(ORGSIM_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+add_custom_command(
+  OUTPUT ${ORGSIM_FUZZ_CORPUS}/stamp
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py
+          --toolchain ${ORGSIM_TOOLCHAIN_DIR} --out ${ORGSIM_FUZZ_CORPUS}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py
+          ${CMAKE_SOURCE_DIR}/tests/robustness/elfgen.py
+  COMMENT "Generating fuzz seed corpora"
+  VERBATIM)
+add_custom_target(fuzz_seeds ALL DEPENDS ${ORGSIM_FUZZ_CORPUS}/stamp)
+
+# Smoke runs: a short fuzzing session on a copy of the seeds (libFuzzer adds
+# to its corpus directory); any finding fails the test.
+foreach(name ${ORGSIM_FUZZ_TARGETS})
+  string(REPLACE "fuzz_" "" kind ${name})
+  add_test(NAME ${name}_smoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh $<TARGET_FILE:${name}>
+            ${ORGSIM_FUZZ_CORPUS}/${kind} ${CMAKE_CURRENT_BINARY_DIR}/smoke-${kind} 20000)
+  set_tests_properties(${name}_smoke PROPERTIES TIMEOUT 1800)
+endforeach()
