@@ -56,3 +56,17 @@ add_subdirectory(robustness)
 if(ORGSIM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The GNU simulator's Blackfin test suite (gdb sim/testsuite/bfin) on
+# orgsim-run. Known failures are tolerated: the test passes when at least
+# --expect-min-pass tests pass (raise it as the simulator improves).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME isa_gnu_suite
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/isa/gnu_suite/run_suite.py
+            --sim $<TARGET_FILE:orgsim-run>
+            --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
+            --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite
+            --jobs 2 --expect-min-pass 800)
+  set_tests_properties(isa_gnu_suite PROPERTIES TIMEOUT 3600)
+endif()

@@ -1,7 +1,7 @@
 # orgsim vision library: plain C99, integer/fixed-point, no allocation.
 # Built twice: for the host (tests, tools) and, through cmake/bfin-project,
 # for bfin-elf (CMAKE_SYSTEM_NAME Generic). Host-only parts are guarded.
-add_library(orgsim_vision STATIC
+set(ORGSIM_VISION_SOURCES
   src/util.c
   src/color.c
   src/gradient.c
@@ -10,11 +10,25 @@ add_library(orgsim_vision STATIC
   src/flow.c
   src/behaviour.c
   src/undistort.c)
+add_library(orgsim_vision STATIC ${ORGSIM_VISION_SOURCES})
 target_include_directories(orgsim_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set_target_properties(orgsim_vision PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(orgsim_vision PRIVATE -O2)
 
 if(NOT CMAKE_CROSSCOMPILING)
+  # Guard: the kernels must not use floating point (the BF537 has no FPU).
+  # -mgeneral-regs-only (x86 GCC/Clang) turns any FP operation into a
+  # compile error; this object library is built with everything else.
+  include(CheckCCompilerFlag)
+  check_c_compiler_flag(-mgeneral-regs-only ORGSIM_HAVE_GENERAL_REGS_ONLY)
+  if(ORGSIM_HAVE_GENERAL_REGS_ONLY)
+    add_library(orgsim_vision_nofp_check OBJECT ${ORGSIM_VISION_SOURCES})
+    target_include_directories(orgsim_vision_nofp_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_compile_options(orgsim_vision_nofp_check PRIVATE -mgeneral-regs-only -O2)
+    set_target_properties(orgsim_vision_nofp_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                          C_EXTENSIONS OFF)
+  endif()
+
   # Host tool: calibrate from chessboard images with OpenCV, write the remap table.
   find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs calib3d)
   if(OpenCV_FOUND)

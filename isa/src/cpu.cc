@@ -1,5 +1,6 @@
 #include "orgsim/isa/cpu.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "exec.h"
@@ -24,6 +25,9 @@ constexpr uint32_t kTscale = 0xFFE03008;
 constexpr uint32_t kTcount = 0xFFE0300C;
 constexpr uint32_t kDspid = 0xFFE05000;
 constexpr uint32_t kDbgstat = 0xFFE05008;
+constexpr uint32_t kTbufctl = 0xFFE06000;
+constexpr uint32_t kTbufstat = 0xFFE06004;
+constexpr uint32_t kTbuf = 0xFFE06100;
 
 // MMU register indexes (offset / 4 from 0xFFE00000).
 constexpr unsigned kSramBase = 0x000 / 4, kDmemControl = 0x004 / 4, kDcplbStatus = 0x008 / 4,
@@ -103,6 +107,7 @@ void Cpu::reset(uint32_t entry) {
   s.supervisor = true;
   ksp = 0;
   emudat_out = 0;
+  astat_reserved = 0;
   pending_count_ = 0;
   service_excause_ = -1;
   std::memset(evt, 0, sizeof evt);
@@ -115,6 +120,9 @@ void Cpu::reset(uint32_t entry) {
   timer_running_ = false;
   timer_left_ = 0;
   dbgstat = 0;
+  tbufctl = 0;
+  tbuf_top_ = tbuf_bottom_ = 0;
+  tbuf_mid_ = false;
   std::memset(mmu, 0, sizeof mmu);
   mmu[kSramBase] = 0xFF800000;
   mmu[kDmemControl] = 1;
@@ -183,7 +191,7 @@ uint32_t Cpu::reg(unsigned allreg) {
         case 1: return s.aw[0];
         case 2: return uint32_t(int32_t(int8_t(s.ax[1])));
         case 3: return s.aw[1];
-        case 6: return s.astat.pack();
+        case 6: return s.astat.pack() | astat_reserved;
         default: return s.rets;
       }
     case 6:
@@ -217,6 +225,7 @@ void Cpu::set_reg(unsigned allreg, uint32_t v) {
   const unsigned grp = (allreg >> 3) & 7, idx = allreg & 7;
   if (grp == 4 && idx == 6) {
     s.astat.unpack(v);
+    astat_reserved = v & ~kAstatMask;  // kept as written, as the simulator does
     return;
   }
   if (reg_reserved(allreg)) illegal_instruction();
@@ -530,6 +539,7 @@ void Cpu::enter_event(unsigned ivg, int curr_ivg) {
   } else {
     s.pc = evt[ivg];
   }
+  if ((tbufctl & 3) == 3) trace_branch(pc, s.pc);
   if (ivg >= IVG_IVHW) ipend |= IPEND_IRPTEN;
   s.idle = false;
   update_mode(prev);
@@ -665,9 +675,9 @@ void Cpu::return_from_event(unsigned kind) {
     raise_exception(EXC_ILLEGAL_SUPERVISOR);
   }
   const uint32_t target = kind == 0 ? s.reti : *ret[kind];
+  branch(target & ~1u);  // traced at the handler's level
   if (!(target & 1)) ipend &= ~(1u << ivg);  // bit 0 set: return to the same level
   if (ivg >= IVG_IVHW || ivg == IVG_RST) ipend &= ~IPEND_IRPTEN;
-  branch(target & ~1u);
   update_mode(curr);
 }
 
@@ -700,6 +710,46 @@ void Cpu::push_reti() {
 
 void Cpu::pop_reti() {
   if (operating()) ipend |= IPEND_IRPTEN;
+}
+
+// --- trace unit -------------------------------------------------------------
+// Records each change of program flow (source, destination) while TBUFPWR
+// and TBUFEN are set. Hardware loops and the reset level are not recorded;
+// with TBUFOVF a full buffer raises the trace exception, and nothing at or
+// above EVX (or in user mode, as the simulator decides) is recorded.
+// TBUFCMPLP folds a repeat of the last (or second-to-last) entry into it,
+// marking the folded address's bit 0.
+
+void Cpu::trace_branch(uint32_t from, uint32_t to) {
+  constexpr int kDepth = 64;
+  if (!operating()) return;
+  const int ivg = current_ivg();
+  if (ivg == IVG_RST) return;
+  if (ivg <= IVG_EVX && (tbufctl & 4)) return;
+  const int len = tbuf_top_ - tbuf_bottom_;
+  if (len == kDepth) {
+    if (tbufctl & 4) {
+      service_excause_ = EXC_TRACE_FULL;
+      return;
+    }
+    ++tbuf_bottom_;
+  }
+  if (len >= 1 && (tbufctl & 0x08)) {
+    TraceEntry& e = tbuf_[(tbuf_top_ - 1) & (kDepth - 1)];
+    if (from == (e.src & ~1u) && to == (e.dst & ~1u)) {
+      e.dst |= 1;
+      return;
+    }
+  }
+  if (len >= 2 && (tbufctl & 0x10)) {
+    TraceEntry& e = tbuf_[(tbuf_top_ - 2) & (kDepth - 1)];
+    if (from == (e.src & ~1u) && to == (e.dst & ~1u)) {
+      e.src |= 1;
+      return;
+    }
+  }
+  tbuf_[tbuf_top_ & (kDepth - 1)] = {from, to};
+  ++tbuf_top_;
 }
 
 // --- core timer ------------------------------------------------------------
@@ -754,27 +804,25 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
   uint32_t* reg = nullptr;
   if (addr >= kMmuBase && addr < kMmuEnd) {
     const unsigned idx = (addr - kMmuBase) / 4;
+    const auto in = [idx](unsigned base, unsigned n) { return idx >= base && idx < base + n; };
+    const bool cplb = in(kDcplbAddr, 16) || in(kDcplbData, 16) || in(kIcplbAddr, 16) ||
+                      in(kIcplbData, 16);
+    const bool control = idx == kDmemControl || idx == kImemControl;
+    const bool test = idx == kDtestCommand || idx == kItestCommand;
     if (write) {
-      switch (idx) {
-        case kSramBase:
-        case kDcplbStatus:
-        case kDcplbFaultAddr:
-        case kIcplbStatus:
-        case kIcplbFaultAddr:
-          return true;  // read-only
-        default:
-          break;
+      if (cplb || control || test || in(kDtestData, 2) || in(kItestData, 2)) {
+        mmu[idx] = value;
+        return true;
       }
-      const bool known = idx == kDmemControl || idx == kImemControl || idx == kDtestCommand ||
-                         idx == kItestCommand || (idx >= kDcplbAddr && idx < kDcplbAddr + 16) ||
-                         (idx >= kDcplbData && idx < kDcplbData + 16) ||
-                         (idx >= kIcplbAddr && idx < kIcplbAddr + 16) ||
-                         (idx >= kIcplbData && idx < kIcplbData + 16) ||
-                         idx == kDtestData || idx == kDtestData + 1 || idx == kItestData ||
-                         idx == kItestData + 1;
-      if (known) mmu[idx] = value;
-      return true;
+      // Status, fault address and SRAM base registers ignore writes.
+      return idx == kSramBase || idx == kDcplbStatus || idx == kDcplbFaultAddr ||
+             idx == kImemControl - 1 || idx == kIcplbStatus || idx == kIcplbFaultAddr;
     }
+    const bool readable = cplb || control || test || in(kDtestData, 3) || in(kItestData, 3) ||
+                          idx == kSramBase || idx == kDcplbStatus || idx == kDcplbFaultAddr ||
+                          idx == kImemControl - 1 || idx == kIcplbStatus ||
+                          idx == kIcplbFaultAddr;
+    if (!readable) return false;
     std::memcpy(data, &mmu[idx], 4);
     return true;
   }
@@ -828,8 +876,9 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
         break;
       case kTscale:
         if (write) {
+          // Rescales a timer that TCNTL has enabled, even one that expired.
           tscale = value;
-          if (timer_running_) timer_start();
+          if ((tcntl & (TMPWR | TMREN)) == (TMPWR | TMREN)) timer_start();
           return true;
         }
         reg = &tscale;
@@ -843,6 +892,29 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
         if (write) return true;
         reg = &dbgstat;
         break;
+      case kTbufctl: reg = &tbufctl; break;
+      case kTbufstat:
+        if (write) return true;
+        value = uint32_t(std::min(tbuf_top_ - tbuf_bottom_, 16));
+        std::memcpy(data, &value, 4);
+        return true;
+      case kTbuf: {
+        // Reads pop the newest entry: destination first, then source.
+        if (write) return true;
+        value = 0;
+        if (tbuf_top_ != tbuf_bottom_) {
+          const TraceEntry& e = tbuf_[(tbuf_top_ - 1) & 63];
+          if (tbuf_mid_) {
+            value = e.src;
+            --tbuf_top_;
+          } else {
+            value = e.dst;
+          }
+          tbuf_mid_ = !tbuf_mid_;
+        }
+        std::memcpy(data, &value, 4);
+        return true;
+      }
       default: return false;  // no register there: illegal access
     }
   }
@@ -864,6 +936,11 @@ void Cpu::execute(const Bundle& b) {
     cur_insn_ = &b.slot[k];
     // Past the first slot only 16-bit instructions may issue.
     if (b.parallel && k > 0 && (b.slot[k].iw0 & 0xC000) == 0xC000) illegal_combination();
+    // An unallocated 16-bit encoding in a bundle is reported as a bad
+    // combination; an unallocated 32-bit one is always undefined.
+    if (b.slot[k].group == Group::Illegal && b.slot[k].len == 2) {
+      illegal_instruction_or_combination();
+    }
     kSemantics[unsigned(b.slot[k].group)](*this, b.slot[k]);
   }
 }
@@ -919,7 +996,6 @@ StopReason Cpu::step() {
     service_excause_ = -1;
     cycle_delay = 1;
     execute(b);
-    const uint32_t service_return = loop_next_pc();
     commit();
     ++stats_.bundles;
     stats_.instructions += b.count;
@@ -927,10 +1003,11 @@ StopReason Cpu::step() {
     if (s.syscfg & SYSCFG_CCEN) s.cycles += cycle_delay;
     finish_bundle(pc, b.len);
     if (service_excause_ >= 0) {
-      // EXCPT completed: RETX is the instruction after it (the loop top when
-      // it closed a loop).
+      // EXCPT (or a full trace buffer) completed the bundle: RETX is the
+      // next instruction (the loop top when it closed a loop).
+      const uint32_t after = s.pc;
       s.pc = pc;
-      take_exception(uint8_t(service_excause_), service_return);
+      take_exception(uint8_t(service_excause_), after);
     } else if (single_step) {
       const int now = current_ivg();
       if (now < 0 || now > IVG_EVX) {

@@ -51,8 +51,8 @@ void vector_addsub(Cpu& cpu, const AluFields& f) {
   Lane16 hi, lo;
   const uint32_t t0 = (f.aop & 2) ? sub16(a >> 16, b >> 16, f.s, kScaleNone, hi)
                                   : add16(a >> 16, b >> 16, f.s, kScaleNone, hi);
-  const uint32_t t1 = (f.aop & 1) ? sub16(a, b, f.s, kScaleNone, lo)
-                                  : add16(a, b, f.s, kScaleNone, lo);
+  const uint32_t t1 =
+      (f.aop & 1) ? sub16(a, b, f.s, kScaleNone, lo) : add16(a, b, f.s, kScaleNone, lo);
   Astat& st = cpu.s.astat;
   st.ac1 = hi.carry;
   set_ac0(st, lo.carry);
@@ -92,8 +92,8 @@ void quad_addsub(Cpu& cpu, const AluFields& f) {
 void half_addsub(Cpu& cpu, const AluFields& f) {
   const uint32_t a = half(cpu.dreg(f.src0), f.aop & 2), b = half(cpu.dreg(f.src1), f.aop & 1);
   Lane16 fl;
-  const uint32_t v = f.aopcde == 2 ? add16(a, b, f.s, kScaleNone, fl)
-                                   : sub16(a, b, f.s, kScaleNone, fl);
+  const uint32_t v =
+      f.aopcde == 2 ? add16(a, b, f.s, kScaleNone, fl) : sub16(a, b, f.s, kScaleNone, fl);
   Astat& st = cpu.s.astat;
   set_ac0(st, fl.carry);
   set_v_sticky(st, fl.ovf);
@@ -594,8 +594,8 @@ void bytepack_unpack(Cpu& cpu, const AluFields& f) {
   if (f.aop == 0) {
     if (f.s) cpu.illegal_instruction();
     const uint32_t a = cpu.dreg(f.src0), b = cpu.dreg(f.src1);
-    cpu.set_dreg(f.dst0, byte_of(a, 0) | byte_of(a, 2) << 8 | byte_of(b, 0) << 16 |
-                             byte_of(b, 2) << 24);
+    cpu.set_dreg(f.dst0,
+                 byte_of(a, 0) | byte_of(a, 2) << 8 | byte_of(b, 0) << 16 | byte_of(b, 2) << 24);
   } else {
     require_pairs(cpu, f);
     require_distinct(cpu, f.dst0, f.dst1);

@@ -42,8 +42,7 @@ uint64_t lshiftrt(Astat& a, uint64_t val, unsigned cnt, unsigned size) {
 // Shift left of a `size`-bit value by `cnt` (0..32) with optional
 // saturation. V is the loss of significant bits (when `overflow`); callers
 // add their own sign-change check where the instruction has one.
-uint64_t lshift(Astat& a, uint64_t val, unsigned cnt, unsigned size, bool saturate,
-                bool overflow) {
+uint64_t lshift(Astat& a, uint64_t val, unsigned cnt, unsigned size, bool saturate, bool overflow) {
   if (cnt > 63) cnt = 63;  // only from encodings the assembler never emits
   const unsigned real_cnt = cnt > size ? size : cnt;
   uint64_t r = val << real_cnt;
@@ -375,7 +374,8 @@ void exec_shift(Cpu& cpu, const ShiftFields& f) {
     }
     case 5:  // Rd.L = SIGNBITS Rs / Rs.L / Rs.H
       if (sop == 3) break;
-      cpu.set_dreg_lo(f.dst0, uint16_t(sop == 0 ? signbits(b, 32) : signbits(sop == 1 ? b : b >> 16, 16)));
+      cpu.set_dreg_lo(f.dst0,
+                      uint16_t(sop == 0 ? signbits(b, 32) : signbits(sop == 1 ? b : b >> 16, 16)));
       return;
     case 6:
       if (sop < 2) {  // Rd.L = SIGNBITS An
@@ -499,7 +499,8 @@ void shift_vector_imm(Cpu& cpu, const ShiftFields& f, unsigned immag, unsigned n
     if (f.sop == 1 && !bit8) {  // << (V,S), or >>> for negative counts
       const int count = sext(immag, 5);
       v = uint32_t(count >= 0 ? lshift(a, v, unsigned(count), 16, true, true)
-                              : ashiftrt(a, v, unsigned(-count), 16)) & 0xFFFF;
+                              : ashiftrt(a, v, unsigned(-count), 16)) &
+          0xFFFF;
     } else if (f.sop == 2 && bit8) {  // >> (V)
       v = uint32_t(lshiftrt(a, v, unsigned(sext(newimmag, 5)), 16));
     } else if (f.sop == 2) {  // << (V)
@@ -557,7 +558,7 @@ void shift32_imm(Cpu& cpu, const ShiftFields& f, unsigned immag, unsigned newimm
 }
 
 ShiftFields shift_fields(const Insn& insn) {
-  return {field(insn.iw0, 0, 5),  field(insn.iw1, 14, 2), field(insn.iw1, 12, 2),
+  return {field(insn.iw0, 0, 5), field(insn.iw1, 14, 2), field(insn.iw1, 12, 2),
           field(insn.iw1, 9, 3), field(insn.iw1, 3, 3),  field(insn.iw1, 0, 3)};
 }
 

@@ -269,7 +269,7 @@ HostSyscalls::Result HostSyscalls::dispatch(Cpu& cpu, uint32_t nr, const uint32_
     case GLOSS_getpid: r.value = int32_t(kGuestPid); return r;
     case GLOSS_kill: r.host_errno = EPERM; return r;  // only the program itself may be killed
     case GLOSS_fstat: return do_fstat(cpu, a[0], a[1]);
-    case GLOSS_stat: return do_stat(cpu, a[0], a[1], true);
+    case GLOSS_stat: return do_stat(cpu, a[0], a[1]);
     case GLOSS_time: r.value = int32_t(std::time(nullptr)); return r;
     case GLOSS_gettimeofday: {
       timeval tv{};
@@ -436,8 +436,7 @@ bool HostSyscalls::store_stat(Cpu& cpu, uint32_t addr, const void* host_stat) {
   return cpu.mem.write_block(addr, b, sizeof b);
 }
 
-HostSyscalls::Result HostSyscalls::do_stat(Cpu& cpu, uint32_t path_addr, uint32_t buf,
-                                           bool follow) {
+HostSyscalls::Result HostSyscalls::do_stat(Cpu& cpu, uint32_t path_addr, uint32_t buf) {
   Result r;
   std::string path;
   if (!guest_string(cpu, path_addr, &path)) {
@@ -445,29 +444,15 @@ HostSyscalls::Result HostSyscalls::do_stat(Cpu& cpu, uint32_t path_addr, uint32_
     return r;
   }
   struct stat st;
-  int rc;
-  if (follow) {
-    const int fd = open_beneath(path, O_PATH, 0);
-    if (fd < 0) {
-      r.host_errno = errno;
-      return r;
-    }
-    rc = ::fstat(fd, &st);
-    const int saved = errno;
-    ::close(fd);
-    errno = saved;
-  } else {
-    std::string leaf;
-    const int dir = open_parent(path, &leaf);
-    if (dir < 0) {
-      r.host_errno = errno;
-      return r;
-    }
-    rc = ::fstatat(dir, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW);
-    const int saved = errno;
-    ::close(dir);
-    errno = saved;
+  const int fd = open_beneath(path, O_PATH, 0);
+  if (fd < 0) {
+    r.host_errno = errno;
+    return r;
   }
+  const int rc = ::fstat(fd, &st);
+  const int saved = errno;
+  ::close(fd);
+  errno = saved;
   if (rc < 0) {
     r.host_errno = errno;
   } else if (!store_stat(cpu, buf, &st)) {

@@ -18,16 +18,25 @@ foreach(src ${isa_sources})
   endif()
   list(APPEND isa_fuzz_sources ${src})
 endforeach()
-add_library(orgsim_isa_fuzz STATIC ${isa_fuzz_sources} fuzz_harness.cc)
-target_include_directories(orgsim_isa_fuzz PUBLIC ${isa_dir}/include ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(orgsim_isa_fuzz PUBLIC ${fuzz_sanitizers} -fsanitize=fuzzer-no-link
-                       -fno-omit-frame-pointer -g -O1)
+add_library(orgsim_isa_fuzz STATIC ${isa_fuzz_sources})
+target_include_directories(orgsim_isa_fuzz PUBLIC ${isa_dir}/include)
+target_compile_options(orgsim_isa_fuzz
+  PUBLIC ${fuzz_sanitizers} -fno-omit-frame-pointer -g
+  PRIVATE -fsanitize=fuzzer-no-link -O1)
 target_link_options(orgsim_isa_fuzz PUBLIC -fsanitize=fuzzer,address,undefined)
+
+# The harness is sanitized but not coverage-instrumented: its loops are not
+# what the fuzzer should explore, and instrumenting them costs.
+add_library(orgsim_fuzz_harness STATIC fuzz_harness.cc)
+target_include_directories(orgsim_fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(orgsim_fuzz_harness PRIVATE -O2)
+target_link_libraries(orgsim_fuzz_harness PUBLIC orgsim_isa_fuzz)
 
 set(ORGSIM_FUZZ_TARGETS fuzz_execute fuzz_elf)
 foreach(name ${ORGSIM_FUZZ_TARGETS})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE orgsim_isa_fuzz)
+  target_compile_options(${name} PRIVATE -O2)
+  target_link_libraries(${name} PRIVATE orgsim_fuzz_harness)
 endforeach()
 
 # Seed corpora, generated from the GNU sim test suite (assembled and linked

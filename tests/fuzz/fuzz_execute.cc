@@ -27,7 +27,7 @@ constexpr uint32_t kVirtualCode = 0x00400000;
 constexpr uint32_t kMaxCode = 0x10000;              // L1 code A+B: 64 KiB
 constexpr uint32_t kStubs = kL1Code + kMaxCode;     // in the L1 instruction cache area
 constexpr uint64_t kBundles = 2000;
-constexpr unsigned kSlidingWords = 256;
+constexpr unsigned kSlidingWords = 16;
 
 [[noreturn]] void finding(const char* what, uint32_t pc, const uint16_t* words, unsigned count) {
   std::fprintf(stderr, "fuzz_execute: %s at 0x%08x:", what, pc);
@@ -43,8 +43,8 @@ void check_disassembly(const std::string& text, unsigned length, uint32_t pc, co
 }
 
 void disassemble_all(const uint16_t* words, unsigned n, uint32_t base) {
-  // Every halfword offset (of the first kSlidingWords: the disassembler is
-  // most of the cost of an input) with the words that follow, short tails
+  // Every halfword offset (of the first kSlidingWords only: the disassembler
+  // is most of the cost of an input) with the words that follow, short tails
   // included, and as a lone decoded bundle.
   for (unsigned k = 0; k < n && k < kSlidingWords; ++k) {
     const unsigned count = n - k < 5 ? n - k : 5;

@@ -6,54 +6,76 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <vector>
 
 namespace orgsim::fuzz {
 
 using namespace orgsim::isa;
 
 Bf537Map::Bf537Map()
-    : regions_{{0, kSdramSize, nullptr, false},
-               {kScratch, kScratchSize, nullptr, false},
-               {kL1DataA, kL1DataSize, nullptr, true},
-               {kL1DataB, kL1DataSize, nullptr, true},
-               {kL1Code, kL1CodeSize, nullptr, true}} {
-  for (Region& r : regions_) {
-    void* p = mmap(nullptr, r.size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE,
-                   -1, 0);
-    if (p == MAP_FAILED) {
-      std::perror("fuzz: mmap");
-      std::abort();
-    }
-    r.host = static_cast<uint8_t*>(p);
-    // The page table is set once: remapping 128 MiB per input would cost
-    // more than the run. prepare() only toggles the small L1 regions.
-    if (!r.operating_only) mem_.map_direct(r.base, r.size, r.host);
+    : regions_{{0, kSdramSize, 0, false},
+               {kScratch, kScratchSize, kSdramSize, false},
+               {kL1DataA, kL1DataSize, kSdramSize + kScratchSize, true},
+               {kL1DataB, kL1DataSize, kSdramSize + kScratchSize + kL1DataSize, true},
+               {kL1Code, kL1CodeSize, kSdramSize + kScratchSize + 2 * kL1DataSize, true}} {
+  // One host mapping for every region, so that wiping it is one madvise.
+  host_size_ = kSdramSize + kScratchSize + 2 * kL1DataSize + kL1CodeSize;
+  void* p = mmap(nullptr, host_size_, PROT_READ | PROT_WRITE,
+                 MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (p == MAP_FAILED) {
+    std::perror("fuzz: mmap");
+    std::abort();
+  }
+  host_ = static_cast<uint8_t*>(p);
+  // The page table is set once: remapping 128 MiB per input would cost
+  // more than the run. prepare() only toggles the small L1 regions.
+  for (const Region& r : regions_) {
+    if (!r.operating_only) mem_.map_direct(r.base, r.size, host_ + r.offset);
   }
 }
 
-Bf537Map::~Bf537Map() {
-  for (Region& r : regions_) munmap(r.host, r.size);
-}
+Bf537Map::~Bf537Map() { munmap(host_, host_size_); }
 
 Memory& Bf537Map::prepare(Environment env) {
   detach();
+  wipe();
   const bool op = env == Environment::Operating;
-  for (Region& r : regions_) {
-    // Drops the pages a run touched; they read as zero again. Only the
-    // touched ones cost anything, so this is cheap for a 128 MiB region.
-    madvise(r.host, r.size, MADV_DONTNEED);
-    if (r.operating_only && op != l1_mapped_) {
+  if (op != l1_mapped_) {
+    for (const Region& r : regions_) {
+      if (!r.operating_only) continue;
       if (op) {
-        mem_.map_direct(r.base, r.size, r.host);
+        mem_.map_direct(r.base, r.size, host_ + r.offset);
       } else {
         mem_.unmap(r.base, r.size);
       }
     }
+    l1_mapped_ = op;
   }
-  l1_mapped_ = op;
   const uint16_t emuexcpt = 0x0025;
-  mem_.write_block(0, &emuexcpt, 2);
+  std::memcpy(host_, &emuexcpt, 2);
   return mem_;
+}
+
+void Bf537Map::wipe() {
+  // Zeroes the pages that are resident (the only ones a run can have
+  // written) and keeps them: a madvise(MADV_DONTNEED) per input, and the
+  // page faults after it, cost more than the run. When too many pages have
+  // piled up they are all dropped.
+  const size_t pages = host_size_ / Memory::kPageSize;
+  resident_.resize(pages);
+  if (mincore(host_, host_size_, resident_.data()) != 0) {
+    std::perror("fuzz: mincore");
+    std::abort();
+  }
+  size_t count = 0;
+  static const uint8_t kZero[Memory::kPageSize] = {};
+  for (size_t n = 0; n < pages; ++n) {
+    if (!(resident_[n] & 1)) continue;
+    ++count;
+    uint8_t* page = host_ + n * Memory::kPageSize;
+    if (std::memcmp(page, kZero, Memory::kPageSize) != 0) std::memset(page, 0, Memory::kPageSize);
+  }
+  if (count > kMaxResidentPages) madvise(host_, host_size_, MADV_DONTNEED);
 }
 
 Bf537Map& bf537_map() {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "orgsim/isa/cpu.h"
 #include "orgsim/isa/memory.h"
@@ -40,11 +41,16 @@ class Bf537Map {
  private:
   struct Region {
     uint32_t base, size;
-    uint8_t* host;
+    uint32_t offset;  // in host_
     bool operating_only;
   };
   isa::Memory mem_;
   Region regions_[5];
+  void wipe();
+  static constexpr size_t kMaxResidentPages = 2048;
+  uint8_t* host_ = nullptr;
+  size_t host_size_ = 0;
+  std::vector<unsigned char> resident_;
   bool l1_mapped_ = false;
 };
 

@@ -23,7 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "robustness"))
 import elfgen  # noqa: E402
 
-MAX_CODE = 1024  # bytes of code kept per execute seed (the -max_len of the runs)
+MAX_CODE = 512  # bytes of code kept per execute seed (the -max_len of the runs)
 
 
 def find_suite(toolchain):

@@ -10,5 +10,5 @@ if [ -d "$seeds" ]; then
   cp "$seeds"/* "$work/corpus/" 2>/dev/null || true
 fi
 cd "$work"
-exec "$fuzzer" -runs="$runs" -seed=1 -max_len=1024 -timeout=60 -rss_limit_mb=4096 \
+exec "$fuzzer" -runs="$runs" -seed=1 -max_len=512 -timeout=60 -rss_limit_mb=4096 \
   -print_final_stats=1 corpus

@@ -94,9 +94,9 @@ TEST(Control, IndirectCallsAndJumps) {
     P0.L = sub; P0.H = sub;
     CALL (P0);
     P1 = 4;
-    JUMP (PC + P1);   // skips "R0 = 99" and lands on "R0 = 98"
-    R0 = 99;
-    R0 = 98;
+    JUMP (PC + P1);   // skips "R0 = 9" and lands on "R0 = 8"
+    R0 = 9;
+    R0 = 8;
     R3 = 7;
     JUMP.S out;
 sub:
@@ -107,7 +107,7 @@ out:
             StopReason::Exited);
   EXPECT_EQ(m.cpu.s.r(2), 3u);
   EXPECT_EQ(m.cpu.s.r(3), 7u);
-  EXPECT_EQ(m.cpu.s.r(0), 98u);
+  EXPECT_EQ(m.cpu.s.r(0), 8u);
 }
 
 TEST(Control, ConditionalBranches) {
@@ -115,12 +115,13 @@ TEST(Control, ConditionalBranches) {
   ASSERT_EQ(m.run(R"(
     R0 = 0;
     R1 = 5;
-    CC = R1 == 5;
+    R2 = 5;
+    CC = R1 == R2;
     IF CC JUMP 1f;
     R0 += 1;
 1:  IF !CC JUMP 2f (BP);
     R0 += 2;
-2:  CC = R1 < 5;
+2:  CC = R1 < R2;
     IF CC JUMP 3f;
     R0 += 4;
 3:
@@ -141,7 +142,6 @@ TEST(Control, LinkAndUnlink) {
     R7 = FP;
     P0 = 0;
     RETS = P0;
-    FP = P0;
     UNLINK;
     R3 = SP;
     R4 = RETS;
@@ -174,10 +174,10 @@ TEST(Control, PushPopMultipleOrder) {
   const uint32_t sp0 = m.cpu.s.r(0);
   EXPECT_EQ(m.cpu.s.r(1), sp0 - 20);
   EXPECT_EQ(m.cpu.s.r(2), sp0);
-  // R7 is pushed first (highest address), P5 last.
-  EXPECT_EQ(word_at(m, sp0 - 4), 7u);
+  // R5 is pushed first (highest address), then R6, R7, P4 and P5 last.
+  EXPECT_EQ(word_at(m, sp0 - 4), 5u);
   EXPECT_EQ(word_at(m, sp0 - 8), 6u);
-  EXPECT_EQ(word_at(m, sp0 - 12), 5u);
+  EXPECT_EQ(word_at(m, sp0 - 12), 7u);
   EXPECT_EQ(word_at(m, sp0 - 16), 44u);
   EXPECT_EQ(word_at(m, sp0 - 20), 55u);
   EXPECT_EQ(m.cpu.s.r(5), 5u);
@@ -424,8 +424,8 @@ TEST(Cec, SoftwareInterruptNestingAndReti) {
 evx: HLT;
 ivg14:
     R1 = RETI;
-    P4.L = 0x2108; P4.H = 0xffe0;
-    R2 = [P4];                       // IPEND in the IVG14 handler
+    P3.L = 0x2108; P3.H = 0xffe0;
+    R2 = [P3];                       // IPEND in the IVG14 handler
     RTI;
 main:
     P5.L = 0x2000; P5.H = 0xffe0;

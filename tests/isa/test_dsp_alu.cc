@@ -287,8 +287,7 @@ TEST_F(DspAlu, VectorSearch) {
 // --- video byte ops ----------------------------------------------------------------
 
 std::string byte_sources() {
-  return li("R0", 0x15678911) + li("R1", 0x2789AB1D) + li("R2", 0x34445515) +
-         li("R3", 0x46667717);
+  return li("R0", 0x15678911) + li("R1", 0x2789AB1D) + li("R2", 0x34445515) + li("R3", 0x46667717);
 }
 
 TEST_F(DspAlu, ByteAverage) {
@@ -322,8 +321,8 @@ TEST_F(DspAlu, SumOfAbsoluteDifferences) {
 }
 
 TEST_F(DspAlu, BytePackUnpack) {
-  run(li("R0", 0x11223344) + li("R1", 0x55667788) +
-      "R4 = BYTEPACK (R0, R1);" + li("I0", 1) + "(R7, R6) = BYTEUNPACK R1:0;");
+  run(li("R0", 0x11223344) + li("R1", 0x55667788) + "R4 = BYTEPACK (R0, R1);" + li("I0", 1) +
+      "(R7, R6) = BYTEUNPACK R1:0;");
   EXPECT_EQ(r(4), 0x66882244u);
   EXPECT_EQ(r(6), 0x00220033u);
   EXPECT_EQ(r(7), 0x00880011u);

@@ -153,4 +153,34 @@ TEST(VisionColor, Downscale2OddSizeDropsLastRowAndColumn) {
     }
 }
 
+// UYVY downscale: exact against the formula, and its luma is exactly the
+// grey downscale of the luma.
+TEST(VisionColor, Downscale2UyvyExact) {
+  cv::Mat f = vt::rgb_to_uyvy(vt::load_rgb("fruits.jpg"));
+  cv::Mat half(f.rows / 2, f.cols / 2, CV_8UC2);
+  osv_u8 s = vt::v8(f), d = vt::v8(half);
+  ASSERT_EQ(osv_downscale2_uyvy(&s, &d), OSV_OK);
+  auto r4 = [](int a, int b, int c, int e) { return int(std::floor((a + b + c + e) / 4.0 + 0.5)); };
+  for (int y = 0; y < half.rows; ++y)
+    for (int x = 0; x < half.cols; ++x) {
+      const uchar *p = f.ptr(2 * y), *q = f.ptr(2 * y + 1);
+      int X = 2 * x;  // first input pixel of the 2x2 block
+      int yv = r4(p[2 * X + 1], p[2 * X + 3], q[2 * X + 1], q[2 * X + 3]);
+      ASSERT_EQ(half.ptr(y)[2 * x + 1], yv);
+      int P = 2 * (x & ~1);  // first input pixel of the 4x2 chroma block
+      int c = (x & 1) ? 2 : 0;  // U for even output pixels, V for odd
+      int cv_ = r4(p[2 * P + c], p[2 * P + 4 + c], q[2 * P + c], q[2 * P + 4 + c]);
+      ASSERT_EQ(half.ptr(y)[2 * x], cv_) << x << "," << y;
+    }
+  cv::Mat g(f.rows, f.cols, CV_8UC1), g2(f.rows / 2, f.cols / 2, CV_8UC1), gh(f.rows / 2, f.cols / 2, CV_8UC1);
+  osv_u8 gv = vt::v8(g), g2v = vt::v8(g2), ghv = vt::v8(gh);
+  ASSERT_EQ(osv_uyvy_to_grey(&s, &gv), OSV_OK);
+  ASSERT_EQ(osv_downscale2_grey(&gv, &g2v), OSV_OK);
+  ASSERT_EQ(osv_uyvy_to_grey(&d, &ghv), OSV_OK);
+  EXPECT_EQ(vt::diff(g2, gh).count, 0);
+  cv::Mat bad(4, 6, CV_8UC2), bo(2, 3, CV_8UC2);
+  osv_u8 bs = vt::v8(bad), bd = vt::v8(bo);
+  EXPECT_EQ(osv_downscale2_uyvy(&bs, &bd), OSV_ERR_ARG);
+}
+
 }  // namespace

@@ -162,6 +162,71 @@ TEST(VisionGradient, ColorGradientVsDoubleReference) {
   }
 }
 
+// Integer atan2: within 1 centidegree of the double value (CORDIC residual
+// < 3e-5 deg, table rounding 22 * 2^-17 deg, then rounding to 1/100 deg).
+TEST(VisionGradient, Atan2WithinOneCentidegree) {
+  auto check = [](long long y, long long x) {
+    double ref = std::atan2(double(y), double(x)) * 18000.0 / M_PI;
+    int32_t got = osv_atan2_cdeg(y, x);
+    double d = std::fabs(got - ref);
+    d = std::min(d, 36000 - d);  // +-180 deg are the same direction
+    ASSERT_LE(d, 1.0) << "atan2(" << y << ", " << x << ") = " << got << " vs " << ref;
+    ASSERT_GT(got, -18000);
+    ASSERT_LE(got, 18000);
+  };
+  for (int y = -300; y <= 300; y += 3)
+    for (int x = -300; x <= 300; x += 7) check(y, x);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 200000; ++i) {
+    long long y = (long long)(rng() % (1ull << 45)) - (1ll << 44), x = (long long)(rng() % (1ull << 45)) - (1ll << 44);
+    check(y >> (rng() % 40), x >> (rng() % 40));
+  }
+  EXPECT_EQ(osv_atan2_cdeg(0, 0), 0);
+  EXPECT_EQ(osv_atan2_cdeg(0, -5), 18000);
+  EXPECT_EQ(osv_atan2_cdeg(5, 0), 9000);
+  EXPECT_EQ(osv_atan2_cdeg(-5, 0), -9000);
+}
+
+// Orientation of eq. 4.11 at the maximum: within 1 centidegree of
+// 1/2 atan2(2 Gxy, Gxx - Gyy) in double (atan2 error <= 0.52, halved, plus
+// rounding of the half); 0 where the tensor is isotropic. The magnitude of
+// osv_color_gradient_dir equals osv_color_gradient's.
+TEST(VisionGradient, ColorGradientOrientation) {
+  cv::Mat rgb = vt::load_rgb("fruits.jpg");
+  cv::Mat mag(rgb.size(), CV_16UC1), mag2(rgb.size(), CV_16UC1), dir(rgb.size(), CV_16SC1);
+  osv_u8 s = vt::v8(rgb);
+  osv_u16 m = vt::vu16(mag), m2 = vt::vu16(mag2);
+  osv_s16 d = vt::vs16(dir);
+  ASSERT_EQ(osv_color_gradient_dir(&s, &m, &d), OSV_OK);
+  ASSERT_EQ(osv_color_gradient(&s, &m2), OSV_OK);
+  EXPECT_EQ(vt::diff(mag, mag2).count, 0);
+  std::vector<cv::Mat> ch(3), gx(3), gy(3);
+  cv::split(rgb, ch);
+  for (int c = 0; c < 3; ++c) {
+    cv::Sobel(ch[c], gx[c], CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
+    cv::Sobel(ch[c], gy[c], CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
+  }
+  for (int y = 0; y < rgb.rows; ++y)
+    for (int x = 0; x < rgb.cols; ++x) {
+      long long gxx = 0, gyy = 0, gxy = 0;
+      for (int c = 0; c < 3; ++c) {
+        long long a = gx[c].at<short>(y, x), b = gy[c].at<short>(y, x);
+        gxx += a * a; gyy += b * b; gxy += a * b;
+      }
+      int got = dir.at<short>(y, x);
+      ASSERT_GT(got, -9000);
+      ASSERT_LE(got, 9000);
+      if (gxy == 0 && gxx == gyy) {
+        ASSERT_EQ(got, 0);
+        continue;
+      }
+      double ref = 0.5 * std::atan2(2.0 * gxy, double(gxx - gyy)) * 18000.0 / M_PI;
+      double e = std::fabs(got - ref);
+      e = std::min(e, 18000 - e);  // orientations are modulo 180 degrees
+      ASSERT_LE(e, 1.0) << x << "," << y;
+    }
+}
+
 // Grey image as RGB: the colour gradient is sqrt(3) times the grey L2 magnitude.
 TEST(VisionGradient, ColorGradientOfGreyIsScaledSobel) {
   cv::Mat g = vt::load_grey("building.jpg"), rgb;

@@ -220,7 +220,7 @@ int osv_find_led(const osv_u8 *uyvy, const osv_led_params *p, osv_led_result *r,
   if (!best) return OSV_OK;
   r->found = 1;
   r->blob = blobs[best];
-  int32_t off = r->blob.cx_q8 - ((w / 2) << 8), half = (p->centre_band << 8) / 2;
+  int32_t off = r->blob.cx_q8 - ((w / 2) * 256), half = p->centre_band * 128;
   r->move = off < -half ? OSV_MOVE_TURN_LEFT : (off > half ? OSV_MOVE_TURN_RIGHT : OSV_MOVE_FORWARD);
   return OSV_OK;
 }
@@ -250,7 +250,7 @@ int osv_dock_classify(const osv_blob *blobs, int32_t n, const osv_dock_params *p
       if (k == ti) continue;
       const osv_blob *b = &blobs[k];
       int64_t dy = (int64_t)b->cy_q8 - t->cy_q8, dx = (int64_t)b->cx_q8 - t->cx_q8;
-      if (dy < ((int64_t)p->min_tb_dy << 8)) continue;
+      if (dy < ((int64_t)p->min_tb_dy * 256)) continue;
       if ((dx < 0 ? -dx : dx) * den > dy * num) continue;
       uint32_t amax = t->area > b->area ? t->area : b->area, amin = t->area > b->area ? b->area : t->area;
       if ((uint64_t)amax > (uint64_t)amin * (uint32_t)p->area_ratio) continue;
@@ -259,7 +259,7 @@ int osv_dock_classify(const osv_blob *blobs, int32_t n, const osv_dock_params *p
     if (!bi) continue;
     const osv_blob *b = &blobs[bi];
     int64_t mx = ((int64_t)t->cx_q8 + b->cx_q8) / 2, my = ((int64_t)t->cy_q8 + b->cy_q8) / 2;
-    int64_t hb = (int64_t)p->band << 7; /* band/2 in Q8 */
+    int64_t hb = (int64_t)p->band * 128; /* band/2 in Q8 */
     int32_t li = 0;
     for (int32_t k = 1; k <= n; ++k) {
       if (k == ti || k == bi) continue;
@@ -289,7 +289,7 @@ int osv_dock_classify(const osv_blob *blobs, int32_t n, const osv_dock_params *p
     r->lr_dx = rb->cx_q8 - l->cx_q8;
     r->lr_dy = rb->cy_q8 - l->cy_q8;
     int32_t ddist = osv_iabs(r->tb_dist - r->lr_dist);
-    if (ddist <= p->align_tol && osv_iabs(r->lr_dy) <= (p->align_tol << 8)) r->state = OSV_DOCK_ALIGNED;
+    if (ddist <= p->align_tol && osv_iabs(r->lr_dy) <= (p->align_tol * 256)) r->state = OSV_DOCK_ALIGNED;
     else r->state = r->lr_dy > 0 ? OSV_DOCK_FROM_LEFT : OSV_DOCK_FROM_RIGHT;
     return OSV_OK;
   }

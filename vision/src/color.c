@@ -108,3 +108,21 @@ int osv_downscale2_rgb(const osv_u8 *src, const osv_u8 *dst) {
   }
   return OSV_OK;
 }
+
+int osv_downscale2_uyvy(const osv_u8 *src, const osv_u8 *dst) {
+  int rc = check_half(src, dst);
+  if (rc) return rc;
+  if (src->width & 3) return OSV_ERR_ARG;
+  for (int32_t y = 0; y < dst->height; ++y) {
+    const uint8_t *a = osv_u8_row(*src, 2 * y), *b = osv_u8_row(*src, 2 * y + 1);
+    uint8_t *d = osv_u8_row(*dst, y);
+    /* output pair k <- input bytes 8k .. 8k+7 (two UYVY pairs) of both rows */
+    for (int32_t k = 0; k < dst->width / 2; ++k, a += 8, b += 8, d += 4) {
+      d[0] = (uint8_t)((a[0] + a[4] + b[0] + b[4] + 2) >> 2);  /* U */
+      d[1] = (uint8_t)((a[1] + a[3] + b[1] + b[3] + 2) >> 2);  /* Y of output pixel 2k */
+      d[2] = (uint8_t)((a[2] + a[6] + b[2] + b[6] + 2) >> 2);  /* V */
+      d[3] = (uint8_t)((a[5] + a[7] + b[5] + b[7] + 2) >> 2);  /* Y of output pixel 2k+1 */
+    }
+  }
+  return OSV_OK;
+}

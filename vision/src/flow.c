@@ -72,8 +72,8 @@ int osv_horn_schunck(const osv_u8 *f0, const osv_u8 *f1, const osv_hs_params *p,
       ex[o] = (int16_t)gx;
       ey[o] = (int16_t)gy;
       et[o] = (int16_t)gt;
-      cx[o] = (int32_t)rdiv64((int64_t)gx << CQ, den);
-      cy[o] = (int32_t)rdiv64((int64_t)gy << CQ, den);
+      cx[o] = (int32_t)rdiv64((int64_t)gx * ((int64_t)1 << CQ), den);
+      cy[o] = (int32_t)rdiv64((int64_t)gy * ((int64_t)1 << CQ), den);
     }
   }
 

@@ -191,16 +191,57 @@ int osv_canny(const osv_u8 *src, const osv_u8 *dst, int32_t low, int32_t high, i
   return OSV_OK;
 }
 
+/* ---- integer atan2 ----------------------------------------------------- */
+/* atan(2^-i) in degrees * 2^16. */
+static const int32_t ATAN_TAB[22] = {2949120, 1740967, 919879, 466945, 234379, 117304, 58666, 29335,
+                                     14668,   7334,    3667,   1833,   917,    458,    229,    115,
+                                     57,      29,      14,     7,      4,      2};
+
+int32_t osv_atan2_cdeg(int64_t y, int64_t x) {
+  if (x == 0 && y == 0) return 0;
+  int32_t base = 0; /* degrees * 2^16 */
+  if (x < 0) { /* rotate by 180 degrees into the right half plane */
+    base = y >= 0 ? 180 * 65536 : -180 * 65536;
+    x = -x;
+    y = -y;
+  }
+  /* normalise so that max(|x|, |y|) lies in [2^28, 2^29); the CORDIC gain
+   * (1.647) keeps x below 2^31 */
+  int64_t m = x > (y < 0 ? -y : y) ? x : (y < 0 ? -y : y);
+  while (m >= ((int64_t)1 << 29)) { x >>= 1; y = y >= 0 ? y >> 1 : -((-y) >> 1); m >>= 1; }
+  while (m < ((int64_t)1 << 28)) { x *= 2; y *= 2; m *= 2; }
+  int32_t xi = (int32_t)x, yi = (int32_t)y, ang = 0;
+  for (int i = 0; i < 22 && yi != 0; ++i) {
+    int32_t xs = xi >> i; /* xi >= 0 */
+    int32_t ys = yi >= 0 ? yi >> i : -((-yi) >> i);
+    if (yi > 0) { xi += ys; yi -= xs; ang += ATAN_TAB[i]; }
+    else { xi -= ys; yi += xs; ang -= ATAN_TAB[i]; }
+  }
+  int64_t deg16 = (int64_t)base + ang;                  /* degrees * 2^16 */
+  int64_t num = deg16 * 100;                            /* centidegrees * 2^16 */
+  int32_t cd = (int32_t)(num >= 0 ? (num + 32768) >> 16 : -((-num + 32768) >> 16));
+  if (cd <= -18000) cd += 36000;
+  if (cd > 18000) cd -= 36000;
+  return cd;
+}
+
 /* ---- colour gradient ---------------------------------------------------- */
 int osv_color_gradient(const osv_u8 *rgb, const osv_u16 *dst) {
-  if (!rgb || !dst || !rgb->data || !dst->data || rgb->width <= 0 || rgb->height <= 0) return OSV_ERR_ARG;
-  if (dst->width != rgb->width || dst->height != rgb->height) return OSV_ERR_SIZE;
+  if (!dst) return OSV_ERR_ARG;
+  return osv_color_gradient_dir(rgb, dst, NULL);
+}
+
+int osv_color_gradient_dir(const osv_u8 *rgb, const osv_u16 *dst, const osv_s16 *dir) {
+  if (!rgb || !rgb->data || rgb->width <= 0 || rgb->height <= 0 || (!dst && !dir)) return OSV_ERR_ARG;
+  if (dst && (!dst->data || dst->width != rgb->width || dst->height != rgb->height)) return OSV_ERR_SIZE;
+  if (dir && (!dir->data || dir->width != rgb->width || dir->height != rgb->height)) return OSV_ERR_SIZE;
   int32_t w = rgb->width, h = rgb->height;
   for (int32_t y = 0; y < h; ++y) {
     const uint8_t *r0 = osv_u8_row(*rgb, y > 0 ? y - 1 : 0);
     const uint8_t *r1 = osv_u8_row(*rgb, y);
     const uint8_t *r2 = osv_u8_row(*rgb, y < h - 1 ? y + 1 : h - 1);
-    uint16_t *d = osv_u16_row(*dst, y);
+    uint16_t *d = dst ? osv_u16_row(*dst, y) : NULL;
+    int16_t *o = dir ? osv_s16_row(*dir, y) : NULL;
     for (int32_t x = 0; x < w; ++x) {
       int32_t xm = 3 * (x > 0 ? x - 1 : 0), xc = 3 * x, xp = 3 * (x < w - 1 ? x + 1 : w - 1);
       int32_t gxx = 0, gyy = 0, gxy = 0;
@@ -212,11 +253,17 @@ int osv_color_gradient(const osv_u8 *rgb, const osv_u16 *dst) {
         gxy += gx * gy;
       }
       int64_t dxy = (int64_t)gxx - gyy;
-      uint64_t disc = (uint64_t)(dxy * dxy) + 4 * (uint64_t)((int64_t)gxy * gxy);
-      uint64_t s2 = (uint64_t)gxx + (uint64_t)gyy + osv_isqrt64_round(disc); /* = 2 F_max (+-1/2) */
-      /* sqrt(s2 / 2) rounded: round(sqrt(2 s2) / 2) via floor(sqrt(8 s2)) */
-      uint32_t q = osv_isqrt64(8 * s2); /* floor(2 sqrt(2 s2)) = floor(4 sqrt(F)) */
-      d[x] = (uint16_t)((q + 2) >> 2);
+      if (d) {
+        uint64_t disc = (uint64_t)(dxy * dxy) + 4 * (uint64_t)((int64_t)gxy * gxy);
+        uint64_t s2 = (uint64_t)gxx + (uint64_t)gyy + osv_isqrt64_round(disc); /* = 2 F_max (+-1/2) */
+        /* sqrt(s2 / 2) rounded, via floor(sqrt(8 s2)) = floor(4 sqrt(F)) */
+        uint32_t q = osv_isqrt64(8 * s2);
+        d[x] = (uint16_t)((q + 2) >> 2);
+      }
+      if (o) {
+        int32_t a = osv_atan2_cdeg(2 * (int64_t)gxy, dxy); /* (-18000, 18000] */
+        o[x] = (int16_t)(a >= 0 ? (a + 1) / 2 : -((-a) / 2)); /* half, rounded; keeps (-9000, 9000] */
+      }
     }
   }
   return OSV_OK;

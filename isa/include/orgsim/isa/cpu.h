@@ -158,6 +158,7 @@ class Cpu {
   void branch(uint32_t target) {
     next_pc_ = target;
     branched_ = true;
+    if ((tbufctl & 3) == 3) trace_branch(s.pc, target);
   }
   uint32_t pc() const { return s.pc; }
   uint32_t next_sequential_pc() const { return s.pc + cur_len_; }
@@ -243,6 +244,7 @@ class Cpu {
   [[noreturn]] void memory_fault(uint32_t addr, bool write, bool insn);
   void data_check(uint32_t addr, unsigned size, bool write);
   void timer_expire();
+  void trace_branch(uint32_t from, uint32_t to);
   void timer_start();
   void bus_error(uint32_t addr, bool write, bool insn);
 
@@ -263,6 +265,13 @@ class Cpu {
   int service_excause_ = -1;  // EXCPT / single step raised by the bundle
   uint8_t fault_excause_ = 0;
   uint32_t fault_pc_ = 0;
+  // Trace buffer: the last 64 discontinuities (the chip keeps 16).
+  struct TraceEntry {
+    uint32_t src, dst;
+  };
+  TraceEntry tbuf_[64] = {};
+  int tbuf_top_ = 0, tbuf_bottom_ = 0;
+  bool tbuf_mid_ = false;
   bool timer_running_ = false;
   uint64_t timer_left_ = 0;  // core clocks until the core timer expires
 
@@ -270,12 +279,15 @@ class Cpu {
   // Kernel stack pointer: SP is swapped with it on user <-> supervisor moves.
   uint32_t ksp = 0;
   uint32_t emudat_out = 0;
+  // ASTAT bits without a flag: stored and read back as written.
+  uint32_t astat_reserved = 0;
   // Core event controller registers (core MMRs).
   uint32_t evt[16] = {};
   uint32_t imask = 0x1F, ipend = 0x10, ilat = 0, iprio = 0, evt_override = 0;
   uint32_t tcntl = 0, tperiod = 0, tscale = 0, tcount = 0;
   uint32_t dspid = 0xE5040000;
   uint32_t dbgstat = 0;
+  uint32_t tbufctl = 0;  // trace unit control (TBUFPWR | TBUFEN | TBUFOVF | TBUFCMPLP)
   // Memory management unit MMRs, 0xFFE00000-0xFFE01FFF, indexed by offset / 4.
   uint32_t mmu[0x2000 / 4] = {};
 };

@@ -62,7 +62,7 @@ class HostSyscalls {
   Result do_open(Cpu& cpu, uint32_t path, uint32_t flags);
   Result do_read(Cpu& cpu, uint32_t fd, uint32_t buf, uint32_t len);
   Result do_write(Cpu& cpu, uint32_t fd, uint32_t buf, uint32_t len);
-  Result do_stat(Cpu& cpu, uint32_t path, uint32_t buf, bool follow);
+  Result do_stat(Cpu& cpu, uint32_t path, uint32_t buf);
   Result do_fstat(Cpu& cpu, uint32_t fd, uint32_t buf);
   Result do_unlink(Cpu& cpu, uint32_t path);
   Result do_argv(Cpu& cpu, uint32_t buf, uint32_t size);

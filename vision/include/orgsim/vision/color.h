@@ -28,6 +28,11 @@ int osv_rgb_to_grey(const osv_u8 *src, const osv_u8 *dst);
  * (src.width / 2) x (src.height / 2); an odd last column/row is ignored. */
 int osv_downscale2_grey(const osv_u8 *src, const osv_u8 *dst);
 int osv_downscale2_rgb(const osv_u8 *src, const osv_u8 *dst);
+/* UYVY to half-size UYVY (e.g. VGA camera frames to QVGA): every Y is the
+ * rounded mean of its 2x2 block, U and V the rounded mean of the 2 x 2
+ * chroma samples of the 4x2 input block behind each output pixel pair.
+ * src width must be a multiple of 4. */
+int osv_downscale2_uyvy(const osv_u8 *src, const osv_u8 *dst);
 
 #ifdef __cplusplus
 }

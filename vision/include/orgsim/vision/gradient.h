@@ -40,6 +40,17 @@ int osv_canny(const osv_u8 *src, const osv_u8 *dst, int32_t low, int32_t high, i
  * closed form always gives the maximum. dst values <= 2499. */
 int osv_color_gradient(const osv_u8 *rgb, const osv_u16 *dst);
 
+/* The same plus the orientation of eq. 4.11 taken at the maximum,
+ * theta = 1/2 atan2(2 Gxy, Gxx - Gyy), in centidegrees (-9000, 9000],
+ * measured from +x towards +y (image rows grow downwards); 0 where the
+ * structure tensor is isotropic (Gxx = Gyy, Gxy = 0). mag or dir may be NULL. */
+int osv_color_gradient_dir(const osv_u8 *rgb, const osv_u16 *mag, const osv_s16 *dir);
+
+/* Integer atan2 (CORDIC, 22 iterations after normalising the vector to
+ * 2^28..2^29): angle of (x, y) in centidegrees, (-18000, 18000], rounded;
+ * within 1 centidegree of the exact value. atan2(0, 0) = 0. */
+int32_t osv_atan2_cdeg(int64_t y, int64_t x);
+
 #ifdef __cplusplus
 }
 #endif
