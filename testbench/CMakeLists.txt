@@ -1,1 +1,6 @@
-# testbench
+# The organism top level, scenarios and the `orgsim` command-line tool.
+add_executable(orgsim cli/orgsim.cc)
+target_compile_definitions(orgsim PRIVATE
+  ORGSIM_VERSION="${PROJECT_VERSION}"
+  ORGSIM_DEFAULT_BFIN_DIR="${CMAKE_BINARY_DIR}/bfin")
+add_dependencies(orgsim orgsim-run)

@@ -67,6 +67,21 @@ if(Python3_FOUND)
             --sim $<TARGET_FILE:orgsim-run>
             --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
             --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite
-            --jobs 2 --expect-min-pass 800)
+            --jobs 2 --expect-min-pass 820)
   set_tests_properties(isa_gnu_suite PROPERTIES TIMEOUT 3600)
+endif()
+
+# The cross-built smoke program on orgsim's own ISS, directly and through the
+# `orgsim` front end (the README's main job).
+if(ORGSIM_CROSS)
+  add_test(NAME firmware_hello_on_iss
+    COMMAND sh -c "\"$1\" \"$2\" > out.txt && diff -u \"$3\" out.txt" sh
+            $<TARGET_FILE:orgsim-run> ${ORGSIM_BFIN_DIR}/firmware/hello.elf
+            ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/hello.expected)
+  add_test(NAME orgsim_demo
+    COMMAND sh -c "\"$1\" demo > demo.txt && grep -qx 'fib(80) = 23416728348467685' demo.txt && grep -qx 'orgsim demo: program exited with status 0' demo.txt" sh
+            $<TARGET_FILE:orgsim>)
+  add_test(NAME orgsim_cli_rejects_unknown_command
+    COMMAND sh -c "\"$1\" frobnicate 2> err.txt; test $? -eq 125 && grep -q \"unknown command 'frobnicate'\" err.txt" sh
+            $<TARGET_FILE:orgsim>)
 endif()

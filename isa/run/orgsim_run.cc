@@ -35,8 +35,8 @@ namespace {
 using namespace orgsim::isa;
 
 constexpr int kExitUsage = 125, kExitLoad = 126, kExitIdle = 131, kExitIllegal = 132,
-              kExitTrap = 133, kExitDoubleFault = 134, kExitMisaligned = 135,
-              kExitAccess = 139, kExitRunaway = 152;
+              kExitTrap = 133, kExitDoubleFault = 134, kExitMisaligned = 135, kExitAccess = 139,
+              kExitRunaway = 152;
 
 // BF537 memory map as the GNU simulator builds it (sim/bfin/machs.c).
 constexpr uint32_t kSdramSize = 128 * 1024 * 1024;  // "memory-size" default, at 0
@@ -47,7 +47,7 @@ struct Options {
   std::string model = "bf537";
   std::string sandbox;
   std::string trace;
-  uint64_t max_insns = 0;  // 0: no limit
+  uint64_t max_insns = 0;         // 0: no limit
   std::vector<std::string> argv;  // program and its arguments
 };
 
@@ -138,11 +138,13 @@ struct SystemMmrs {
     uint32_t base, size;
     uint8_t bytes[0x60];
   };
-  Stub stubs[4] = {{0xFFC00680, 0x0C, {}}, {0xFFC00800, 0x60, {}}, {0xFFC00900, 0x60, {}},
+  Stub stubs[4] = {{0xFFC00680, 0x0C, {}},
+                   {0xFFC00800, 0x60, {}},
+                   {0xFFC00900, 0x60, {}},
                    {0xFFC03200, 0x10, {}}};
 
-  static AccessResult access(void* context, uint32_t addr, void* data, unsigned size,
-                             bool write, uint32_t*) {
+  static AccessResult access(void* context, uint32_t addr, void* data, unsigned size, bool write,
+                             uint32_t*) {
     auto* self = static_cast<SystemMmrs*>(context);
     for (Stub& st : self->stubs) {
       if (addr >= st.base && addr - st.base + size <= st.size) {
@@ -215,8 +217,8 @@ void dump_registers(std::FILE* out, const Cpu& cpu) {
                s.lt[0], s.lb[0], s.lc[1], s.lt[1], s.lb[1]);
   std::fprintf(out, "  RETI %08x  RETX %08x  RETN %08x  RETE %08x  USP %08x\n", s.reti, s.retx,
                s.retn, s.rete, s.usp);
-  std::fprintf(out, "  SEQSTAT %08x  SYSCFG %08x  IPEND %04x  IMASK %04x  ILAT %04x\n",
-               s.seqstat, s.syscfg, cpu.ipend, cpu.imask, cpu.ilat);
+  std::fprintf(out, "  SEQSTAT %08x  SYSCFG %08x  IPEND %04x  IMASK %04x  ILAT %04x\n", s.seqstat,
+               s.syscfg, cpu.ipend, cpu.imask, cpu.ilat);
 }
 
 int fault_exit_code(uint8_t excause) {
@@ -337,11 +339,7 @@ int main(int argc, char** argv) {
       report(cpu, image, what.c_str(), cpu.fault_pc());
       return fault_exit_code(cpu.fault_excause());
     }
-    case StopReason::Breakpoint:
-      report(cpu, image, "breakpoint", cpu.s.pc);
-      return kExitTrap;
-    default:
-      report(cpu, image, "stopped", cpu.s.pc);
-      return kExitTrap;
+    case StopReason::Breakpoint: report(cpu, image, "breakpoint", cpu.s.pc); return kExitTrap;
+    default: report(cpu, image, "stopped", cpu.s.pc); return kExitTrap;
   }
 }

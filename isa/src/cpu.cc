@@ -33,9 +33,8 @@ constexpr uint32_t kTbuf = 0xFFE06100;
 constexpr unsigned kSramBase = 0x000 / 4, kDmemControl = 0x004 / 4, kDcplbStatus = 0x008 / 4,
                    kDcplbFaultAddr = 0x00C / 4, kDcplbAddr = 0x100 / 4, kDcplbData = 0x200 / 4,
                    kDtestCommand = 0x300 / 4, kDtestData = 0x400 / 4, kImemControl = 0x1004 / 4,
-                   kIcplbStatus = 0x1008 / 4, kIcplbFaultAddr = 0x100C / 4,
-                   kIcplbAddr = 0x1100 / 4, kIcplbData = 0x1200 / 4, kItestCommand = 0x1300 / 4,
-                   kItestData = 0x1400 / 4;
+                   kIcplbStatus = 0x1008 / 4, kIcplbFaultAddr = 0x100C / 4, kIcplbAddr = 0x1100 / 4,
+                   kIcplbData = 0x1200 / 4, kItestCommand = 0x1300 / 4, kItestData = 0x1400 / 4;
 constexpr uint32_t kEnCplb = 1u << 1;
 constexpr uint32_t CPLB_VALID = 1u << 0, CPLB_USER_RD = 1u << 2, CPLB_USER_WR = 1u << 3,
                    CPLB_SUPV_WR = 1u << 4, CPLB_DIRTY = 1u << 7, CPLB_L1_CHBL = 1u << 12,
@@ -202,9 +201,7 @@ uint32_t Cpu::reg(unsigned allreg) {
         case 3: return s.lc[1];
         case 4: return s.lt[1];
         case 5: return s.lb[1];
-        case 6:
-          s.cycles2_shadow = uint32_t(s.cycles >> 32);
-          return uint32_t(s.cycles);
+        case 6: s.cycles2_shadow = uint32_t(s.cycles >> 32); return uint32_t(s.cycles);
         default: return s.cycles2_shadow;
       }
     default:
@@ -338,12 +335,11 @@ int Cpu::check_access(uint32_t addr, unsigned size, bool write, bool insn) {
   }
   mmu[insn ? kIcplbFaultAddr : kDcplbFaultAddr] = addr;
   mmu[insn ? kIcplbStatus : kDcplbStatus] = uint32_t(hits == 0) << 19 | uint32_t(dag1) << 18 |
-                                            uint32_t(supv) << 17 | uint32_t(write) << 16 |
-                                            faults;
-  static constexpr uint8_t kInsn[4] = {EXC_INSN_CPLB_MISS, EXC_INSN_PROTECTION,
-                                       EXC_INSN_CPLB_MULTI, EXC_INSN_MISALIGNED};
-  static constexpr uint8_t kData[4] = {EXC_DATA_CPLB_MISS, EXC_DATA_PROTECTION,
-                                       EXC_DATA_CPLB_MULTI, EXC_DATA_MISALIGNED};
+                                            uint32_t(supv) << 17 | uint32_t(write) << 16 | faults;
+  static constexpr uint8_t kInsn[4] = {EXC_INSN_CPLB_MISS, EXC_INSN_PROTECTION, EXC_INSN_CPLB_MULTI,
+                                       EXC_INSN_MISALIGNED};
+  static constexpr uint8_t kData[4] = {EXC_DATA_CPLB_MISS, EXC_DATA_PROTECTION, EXC_DATA_CPLB_MULTI,
+                                       EXC_DATA_MISALIGNED};
   return (insn ? kInsn : kData)[hits];
 }
 
@@ -612,11 +608,10 @@ void Cpu::virtual_fault(uint8_t excause) {
 void Cpu::take_exception(uint8_t excause, uint32_t return_pc) {
   if (!operating()) virtual_fault(excause);
   s.seqstat = (s.seqstat & ~0x3Fu) | excause;
-  const bool memory_cause =
-      excause == EXC_INSN_MISALIGNED || excause == EXC_DATA_MISALIGNED ||
-      excause == EXC_INSN_CPLB_MISS || excause == EXC_DATA_CPLB_MISS ||
-      excause == EXC_INSN_PROTECTION || excause == EXC_DATA_PROTECTION ||
-      excause == EXC_INSN_CPLB_MULTI || excause == EXC_DATA_CPLB_MULTI;
+  const bool memory_cause = excause == EXC_INSN_MISALIGNED || excause == EXC_DATA_MISALIGNED ||
+                            excause == EXC_INSN_CPLB_MISS || excause == EXC_DATA_CPLB_MISS ||
+                            excause == EXC_INSN_PROTECTION || excause == EXC_DATA_PROTECTION ||
+                            excause == EXC_INSN_CPLB_MULTI || excause == EXC_DATA_CPLB_MULTI;
   if (!memory_cause) {
     mmu[kIcplbFaultAddr] = s.pc;
     mmu[kIcplbStatus] = uint32_t(lowest_level(ipend) >= 0) << 17;
@@ -630,8 +625,8 @@ void Cpu::take_exception(uint8_t excause, uint32_t return_pc) {
     fault_excause_ = EXC_UNRECOVERABLE;
     fault_pc_ = s.pc;
     char msg[112];
-    std::snprintf(msg, sizeof msg, "double fault: exception 0x%02x (%s) at event level %d",
-                  excause, excause_name(excause), curr);
+    std::snprintf(msg, sizeof msg, "double fault: exception 0x%02x (%s) at event level %d", excause,
+                  excause_name(excause), curr);
     stop(StopReason::Fault, 1, msg);
   }
   s.retx = return_pc;
@@ -675,7 +670,7 @@ void Cpu::return_from_event(unsigned kind) {
     raise_exception(EXC_ILLEGAL_SUPERVISOR);
   }
   const uint32_t target = kind == 0 ? s.reti : *ret[kind];
-  branch(target & ~1u);  // traced at the handler's level
+  branch(target & ~1u);                      // traced at the handler's level
   if (!(target & 1)) ipend &= ~(1u << ivg);  // bit 0 set: return to the same level
   if (ivg >= IVG_IVHW || ivg == IVG_RST) ipend &= ~IPEND_IRPTEN;
   update_mode(curr);
@@ -805,8 +800,8 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
   if (addr >= kMmuBase && addr < kMmuEnd) {
     const unsigned idx = (addr - kMmuBase) / 4;
     const auto in = [idx](unsigned base, unsigned n) { return idx >= base && idx < base + n; };
-    const bool cplb = in(kDcplbAddr, 16) || in(kDcplbData, 16) || in(kIcplbAddr, 16) ||
-                      in(kIcplbData, 16);
+    const bool cplb =
+        in(kDcplbAddr, 16) || in(kDcplbData, 16) || in(kIcplbAddr, 16) || in(kIcplbData, 16);
     const bool control = idx == kDmemControl || idx == kImemControl;
     const bool test = idx == kDtestCommand || idx == kItestCommand;
     if (write) {
@@ -820,8 +815,7 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
     }
     const bool readable = cplb || control || test || in(kDtestData, 3) || in(kItestData, 3) ||
                           idx == kSramBase || idx == kDcplbStatus || idx == kDcplbFaultAddr ||
-                          idx == kImemControl - 1 || idx == kIcplbStatus ||
-                          idx == kIcplbFaultAddr;
+                          idx == kImemControl - 1 || idx == kIcplbStatus || idx == kIcplbFaultAddr;
     if (!readable) return false;
     std::memcpy(data, &mmu[idx], 4);
     return true;
@@ -931,6 +925,7 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
 void Cpu::execute(const Bundle& b) {
   parallel_ = b.parallel;
   cur_len_ = b.len;
+  disalign_ = false;
   for (unsigned k = 0; k < b.count; ++k) {
     slot_ = k;
     cur_insn_ = &b.slot[k];

@@ -61,7 +61,9 @@ bool parse_symbols(const Reader& r, ElfImage* image, std::string* error) {
   if (!r.has(shoff, uint64_t(shnum) * shentsize)) {
     return fail(error, "section header table at " + hex(shoff) + " is outside the file");
   }
-  auto sh = [&](unsigned n, unsigned field) { return r.u32(shoff + uint64_t(n) * shentsize + field); };
+  auto sh = [&](unsigned n, unsigned field) {
+    return r.u32(shoff + uint64_t(n) * shentsize + field);
+  };
   for (unsigned n = 0; n < shnum; ++n) {
     if (sh(n, 4) != kShtSymtab) continue;
     const uint32_t off = sh(n, 16), size = sh(n, 20), link = sh(n, 24), entsize = sh(n, 36);
@@ -104,7 +106,11 @@ bool parse_elf(std::vector<uint8_t> bytes, ElfImage* image, std::string* error) 
   image->bytes = std::move(bytes);
   const Reader r(image->bytes);
   if (!r.has(0, kEhdrSize)) return fail(error, "file too short for an ELF header");
-  if (std::memcmp(image->bytes.data(), "\x7f" "ELF", 4) != 0) return fail(error, "not an ELF file");
+  if (std::memcmp(image->bytes.data(),
+                  "\x7f"
+                  "ELF",
+                  4) != 0)
+    return fail(error, "not an ELF file");
   if (r.u8(4) != 1) return fail(error, "not a 32-bit ELF file");
   if (r.u8(5) != 1) return fail(error, "not a little-endian ELF file");
   if (r.u8(6) != 1) return fail(error, "unknown ELF version");
@@ -112,7 +118,8 @@ bool parse_elf(std::vector<uint8_t> bytes, ElfImage* image, std::string* error) 
   if (machine != kEmBlackfin) {
     return fail(error, "not a Blackfin ELF file (e_machine " + std::to_string(machine) + ")");
   }
-  if (r.u16(16) != kEtExec) return fail(error, "not an executable (e_type " + std::to_string(r.u16(16)) + ")");
+  if (r.u16(16) != kEtExec)
+    return fail(error, "not an executable (e_type " + std::to_string(r.u16(16)) + ")");
   image->entry = r.u32(24);
   image->flags = r.u32(36);
 

@@ -189,7 +189,8 @@ void exec_CC2stat(Cpu& cpu, const Insn& insn) {
   no_parallel(cpu);
   if (cbit == ASTAT_CC) cpu.illegal_instruction();  // CC = CC
   Astat& a = cpu.s.astat;
-  const uint32_t astat = a.pack();
+  // Through the ASTAT register, whose reserved bits also keep what was written.
+  const uint32_t astat = cpu.reg(REG_ASTAT);
   const bool bit = (astat >> cbit) & 1;
   // D selects the direction: ASTAT[cbit] op= CC, or CC op= ASTAT[cbit].
   const bool src = D ? bool(a.cc) : bit;
@@ -202,7 +203,7 @@ void exec_CC2stat(Cpu& cpu, const Insn& insn) {
   }
   if (D) {
     // A whole-ASTAT write: only the named bit changes (not its AC0/V copy).
-    a.unpack((astat & ~(1u << cbit)) | uint32_t(r) << cbit);
+    cpu.set_reg(REG_ASTAT, (astat & ~(1u << cbit)) | uint32_t(r) << cbit);
   } else {
     a.cc = r;
   }

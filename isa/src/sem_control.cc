@@ -14,6 +14,7 @@ namespace orgsim::isa {
 
 namespace {
 
+// clang-format off
 const char* const kRegNames[64] = {
     "R0",    "R1",      "R2",     "R3",    "R4",    "R5",    "R6",     "R7",
     "P0",    "P1",      "P2",     "P3",    "P4",    "P5",    "SP",     "FP",
@@ -24,13 +25,14 @@ const char* const kRegNames[64] = {
     "LC0",   "LT0",     "LB0",    "LC1",   "LT1",   "LB1",   "CYCLES", "CYCLES2",
     "USP",   "SEQSTAT", "SYSCFG", "RETI",  "RETX",  "RETN",  "RETE",   "EMUDAT",
 };
+// clang-format on
 
 // ASTAT bit names, for the report of a failed DBGA on ASTAT.
 const char* const kAstatNames[32] = {
-    "AZ",       "AN",       "AC0_COPY", "V_COPY",   "ASTAT_4",  "CC",       "AQ",       "ASTAT_7",
-    "RND_MOD",  "ASTAT_9",  "ASTAT_10", "ASTAT_11", "AC0",      "AC1",      "ASTAT_14", "ASTAT_15",
-    "AV0",      "AV0S",     "AV1",      "AV1S",     "ASTAT_20", "ASTAT_21", "ASTAT_22", "ASTAT_23",
-    "V",        "VS",       "ASTAT_26", "ASTAT_27", "ASTAT_28", "ASTAT_29", "ASTAT_30", "ASTAT_31",
+    "AZ",      "AN",      "AC0_COPY", "V_COPY",   "ASTAT_4",  "CC",       "AQ",       "ASTAT_7",
+    "RND_MOD", "ASTAT_9", "ASTAT_10", "ASTAT_11", "AC0",      "AC1",      "ASTAT_14", "ASTAT_15",
+    "AV0",     "AV0S",    "AV1",      "AV1S",     "ASTAT_20", "ASTAT_21", "ASTAT_22", "ASTAT_23",
+    "V",       "VS",      "ASTAT_26", "ASTAT_27", "ASTAT_28", "ASTAT_29", "ASTAT_30", "ASTAT_31",
 };
 
 void no_parallel(Cpu& cpu) {
@@ -75,9 +77,7 @@ void exec_ProgCtrl(Cpu& cpu, const Insn& insn) {
       // the event controller (bit 0 of RETI means "stay nested").
       if (poprnd > 4) break;
       if (poprnd == 0 || poprnd == 2 || poprnd == 3) {
-        const uint32_t target = poprnd == 0   ? cpu.s.rets
-                                : poprnd == 2 ? cpu.s.retx
-                                              : cpu.s.retn;
+        const uint32_t target = poprnd == 0 ? cpu.s.rets : poprnd == 2 ? cpu.s.retx : cpu.s.retn;
         cpu.check_branch_target(target);
       }
       no_parallel(cpu);
@@ -118,9 +118,9 @@ void exec_ProgCtrl(Cpu& cpu, const Insn& insn) {
       cpu.sti(cpu.dreg(poprnd));
       cpu.cycle_delay = 3;
       return;
-    case 5:  // JUMP (Preg)
-    case 6:  // CALL (Preg)
-    case 7:  // CALL (PC + Preg)
+    case 5:    // JUMP (Preg)
+    case 6:    // CALL (Preg)
+    case 7:    // CALL (PC + Preg)
     case 8: {  // JUMP (PC + Preg)
       if (poprnd >= 8) break;
       const uint32_t base = (prgfunc == 7 || prgfunc == 8) ? pc : 0;
@@ -327,8 +327,8 @@ void exec_REGMV(Cpu& cpu, const Insn& insn) {
   const bool acc_src = gs == 4 && src < 4, acc_dst = gd == 4 && dst < 4;
   const bool usp_src = from == REG_USP, usp_dst = to == REG_USP;
   const bool valid = gs < 2 || gd < 2 || acc_src || (acc_dst && gs < 4) ||
-                     (from == REG_EMUDAT && !acc_dst) || to == REG_EMUDAT ||
-                     (gs < 4 && gd < 4) || (usp_src && gd >= 4) || (usp_dst && acc_src);
+                     (from == REG_EMUDAT && !acc_dst) || to == REG_EMUDAT || (gs < 4 && gd < 4) ||
+                     (usp_src && gd >= 4) || (usp_dst && acc_src);
   if (!valid) cpu.illegal_instruction();
   cpu.set_reg(to, cpu.reg(from));
 }
@@ -343,8 +343,7 @@ void exec_pseudoDEBUG(Cpu& cpu, const Insn& insn) {
       case 0:
       case 1: {  // DBG A0 / DBG A1: the 40-bit accumulator, unextended
         const uint64_t acc = uint64_t(cpu.s.ax[reg] & 0xFF) << 32 | cpu.s.aw[reg];
-        std::snprintf(buf, sizeof buf, acc ? "DBG : A%u = %#" PRIx64 "\n" : "DBG : A%u = %" PRIx64 "\n",
-                      reg, acc);
+        std::snprintf(buf, sizeof buf, "DBG : A%u = %#" PRIx64 "\n", reg, acc);
         print(cpu, buf);
         return;
       }

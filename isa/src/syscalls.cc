@@ -143,7 +143,9 @@ HostSyscalls::~HostSyscalls() {
 
 void HostSyscalls::attach(Cpu& cpu) {
   cpu.hooks().syscall_context = this;
-  cpu.hooks().syscall = [](void* self, Cpu& c) { return static_cast<HostSyscalls*>(self)->handle(c); };
+  cpu.hooks().syscall = [](void* self, Cpu& c) {
+    return static_cast<HostSyscalls*>(self)->handle(c);
+  };
 }
 
 int HostSyscalls::host_fd(uint32_t guest_fd) const {
@@ -313,7 +315,8 @@ HostSyscalls::Result HostSyscalls::dispatch(Cpu& cpu, uint32_t nr, const uint32_
     case GLOSS_argn:
       if (a[0] >= argv_.size()) {
         r.host_errno = EINVAL;
-      } else if (!cpu.mem.write_block(a[1], argv_[a[0]].c_str(), uint32_t(argv_[a[0]].size() + 1))) {
+      } else if (!cpu.mem.write_block(a[1], argv_[a[0]].c_str(),
+                                      uint32_t(argv_[a[0]].size() + 1))) {
         r.host_errno = EINVAL;
       } else {
         r.value = int32_t(a[1]);

@@ -27,10 +27,13 @@ constexpr size_t kPhoff = 52, kText = 116, kData = 124, kSym = 128, kStr = 176, 
 
 std::vector<uint8_t> make_elf() {
   std::vector<uint8_t> b(kShoff + 3 * 40, 0);
-  std::memcpy(b.data(), "\x7f" "ELF", 4);
-  b[4] = 1;  // 32-bit
-  b[5] = 1;  // little-endian
-  b[6] = 1;  // version
+  std::memcpy(b.data(),
+              "\x7f"
+              "ELF",
+              4);
+  b[4] = 1;           // 32-bit
+  b[5] = 1;           // little-endian
+  b[6] = 1;           // version
   put16(b, 16, 2);    // ET_EXEC
   put16(b, 18, 106);  // EM_BLACKFIN
   put32(b, 20, 1);

@@ -332,7 +332,8 @@ class LoadStoreParallel : public LoadStore {
 TEST_F(LoadStoreParallel, TwoLoadsInOneBundle) {
   run(li("P0", D) + li("I0", D + 8) +
       "MNOP || R0 = [P0++] || R1 = [I0++];\n"
-      "MNOP || R2 = [I0++] || R3 = [I0++];\n");
+      // MNOP || R2 = [I0++] || R3 = [I0++] (the assembler refuses the I0 conflict)
+      + mnop_bundle(0x9c02, 0x9c03));
   EXPECT_EQ(r(0), 0x89ABCDEFu);
   EXPECT_EQ(r(1), 0x01234567u);
   // Both slots read the I0 of before the bundle.

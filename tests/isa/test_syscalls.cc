@@ -1,8 +1,7 @@
 // libgloss system calls (EXCPT 0 in the virtual environment) and the file
 // sandbox, driven from assembled snippets.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -147,15 +146,14 @@ TEST_F(Syscalls, EscapesAreRefused) {
     EXPECT_EQ(result(k, 0), 0xFFFFFFFFu) << k;
     EXPECT_NE(result(k, 2), 0u) << k;
   }
-  EXPECT_EQ(result(0, 2), 13u);  // EACCES
+  EXPECT_EQ(result(0, 2), 13u);                 // EACCES
   EXPECT_EQ(access(outside.c_str(), F_OK), 0);  // unlink refused
   std::remove(outside.c_str());
 }
 
 TEST_F(Syscalls, NoSandboxMeansNoFiles) {
   const uint32_t name = str("anything");
-  ASSERT_EQ(run({{GLOSS_open, {name, 0}}, {GLOSS_stat, {name, kBuffer}}}, ""),
-            StopReason::Exited);
+  ASSERT_EQ(run({{GLOSS_open, {name, 0}}, {GLOSS_stat, {name, kBuffer}}}, ""), StopReason::Exited);
   EXPECT_EQ(result(0, 0), 0xFFFFFFFFu);
   EXPECT_EQ(result(0, 2), 13u);
   EXPECT_EQ(result(1, 2), 13u);

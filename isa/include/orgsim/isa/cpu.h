@@ -188,8 +188,8 @@ class Cpu {
   void idle();                            // IDLE
   uint32_t cli();                         // CLI: returns the old IMASK
   void sti(uint32_t mask);                // STI
-  void push_reti();  // [--SP] = RETI: re-enables interrupts (IPEND[4] = 0)
-  void pop_reti();   // RETI = [SP++]: disables them again
+  void push_reti();                       // [--SP] = RETI: re-enables interrupts (IPEND[4] = 0)
+  void pop_reti();                        // RETI = [SP++]: disables them again
   [[noreturn]] void stop(StopReason why, int code, std::string message = {});
   void console_write(const char* text, size_t len);
 
@@ -201,10 +201,10 @@ class Cpu {
 
   // DISALGNEXCPT (explicit, or implied by the byte-aligned DSP ops) in slot 0
   // makes the 32-bit I-register loads of the same bundle ignore address bits
-  // 1:0 instead of faulting. Keyed by the bundle's PC, so it needs no reset.
-  void disable_align_exception() { disalign_pc_ = s.pc | 1; }
-  bool align_exception_disabled() const { return disalign_pc_ == (s.pc | 1); }
-  uint32_t disalign_pc_ = 0;
+  // 1:0 instead of faulting. Cleared when each bundle starts (execute()).
+  void disable_align_exception() { disalign_ = true; }
+  bool align_exception_disabled() const { return disalign_; }
+  bool disalign_ = false;
 
   // Core clocks the current bundle takes (1 unless its semantics say more);
   // the core timer and CYCLES advance by it.
@@ -222,9 +222,7 @@ class Cpu {
     uint32_t* where;
     uint32_t value;
   };
-  void queue(uint32_t* where, uint32_t value) {
-    pending_[pending_count_++] = {where, value};
-  }
+  void queue(uint32_t* where, uint32_t value) { pending_[pending_count_++] = {where, value}; }
   void commit() {
     for (unsigned n = 0; n < pending_count_; ++n) *pending_[n].where = pending_[n].value;
     pending_count_ = 0;

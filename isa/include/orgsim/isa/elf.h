@@ -33,7 +33,7 @@ struct ElfSymbol {
 
 struct ElfImage {
   uint32_t entry = 0;
-  uint32_t flags = 0;  // e_flags
+  uint32_t flags = 0;                // e_flags
   std::vector<ElfSegment> segments;  // PT_LOAD only, in file order
   std::vector<ElfSymbol> symbols;    // functions and objects, sorted by value
   std::vector<uint8_t> bytes;        // the whole file

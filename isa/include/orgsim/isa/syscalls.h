@@ -21,10 +21,28 @@ class Cpu;
 
 // libgloss/syscall.h numbers.
 enum LibglossSyscall : uint32_t {
-  GLOSS_exit = 1, GLOSS_open = 2, GLOSS_close = 3, GLOSS_read = 4, GLOSS_write = 5, GLOSS_lseek = 6,
-  GLOSS_unlink = 7, GLOSS_getpid = 8, GLOSS_kill = 9, GLOSS_fstat = 10, GLOSS_argvlen = 12, GLOSS_argv = 13,
-  GLOSS_chdir = 14, GLOSS_stat = 15, GLOSS_chmod = 16, GLOSS_utime = 17, GLOSS_time = 18,
-  GLOSS_gettimeofday = 19, GLOSS_times = 20, GLOSS_link = 21, GLOSS_argc = 22, GLOSS_argnlen = 23,
+  GLOSS_exit = 1,
+  GLOSS_open = 2,
+  GLOSS_close = 3,
+  GLOSS_read = 4,
+  GLOSS_write = 5,
+  GLOSS_lseek = 6,
+  GLOSS_unlink = 7,
+  GLOSS_getpid = 8,
+  GLOSS_kill = 9,
+  GLOSS_fstat = 10,
+  GLOSS_argvlen = 12,
+  GLOSS_argv = 13,
+  GLOSS_chdir = 14,
+  GLOSS_stat = 15,
+  GLOSS_chmod = 16,
+  GLOSS_utime = 17,
+  GLOSS_time = 18,
+  GLOSS_gettimeofday = 19,
+  GLOSS_times = 20,
+  GLOSS_link = 21,
+  GLOSS_argc = 22,
+  GLOSS_argnlen = 23,
   GLOSS_argn = 24,
 };
 
