@@ -5,3 +5,9 @@
 add_executable(hello.elf apps/hello/hello.c)
 target_compile_options(hello.elf PRIVATE -O2)
 target_link_libraries(hello.elf PRIVATE m)
+
+# The vision kernels on the ISS, compared bit for bit with the host build
+# (tests/vision_bfin).
+add_executable(vision_check.elf apps/vision_check/vision_check.c apps/vision_check/vc_suite.c)
+target_compile_options(vision_check.elf PRIVATE -O2)
+target_link_libraries(vision_check.elf PRIVATE orgsim_vision)

@@ -85,3 +85,9 @@ if(ORGSIM_CROSS)
     COMMAND sh -c "\"$1\" frobnicate 2> err.txt; test $? -eq 125 && grep -q \"unknown command 'frobnicate'\" err.txt" sh
             $<TARGET_FILE:orgsim>)
 endif()
+
+# The vision kernels cross-built and run on the ISS, bit-identical to the host
+# build of the same kernels.
+if(ORGSIM_CROSS)
+  add_subdirectory(vision_bfin)
+endif()

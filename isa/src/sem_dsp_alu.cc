@@ -451,6 +451,7 @@ void acc_absolute(Cpu& cpu, const AluFields& f) {
     s.astat.an = 0;
     return;
   }
+  if (f.aop == 2) cpu.illegal_instruction();  // there is no A2
   bool ovf;
   const int64_t r = acc_abs(s.acc(f.aop), &ovf);
   s.set_acc(f.HL, r);

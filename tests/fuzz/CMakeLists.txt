@@ -54,10 +54,15 @@ add_custom_target(fuzz_seeds ALL DEPENDS ${ORGSIM_FUZZ_CORPUS}/stamp)
 
 # Smoke runs: a short fuzzing session on a copy of the seeds (libFuzzer adds
 # to its corpus directory); any finding fails the test.
+# Input size limits: code up to 512 bytes, ELF files up to 16 KiB (the
+# linked suite programs are 5-10 KiB).
+set(fuzz_execute_max_len 512)
+set(fuzz_elf_max_len 16384)
 foreach(name ${ORGSIM_FUZZ_TARGETS})
   string(REPLACE "fuzz_" "" kind ${name})
   add_test(NAME ${name}_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh $<TARGET_FILE:${name}>
-            ${ORGSIM_FUZZ_CORPUS}/${kind} ${CMAKE_CURRENT_BINARY_DIR}/smoke-${kind} 20000)
+            ${ORGSIM_FUZZ_CORPUS}/${kind} ${CMAKE_CURRENT_BINARY_DIR}/smoke-${kind} 20000
+            ${${name}_max_len})
   set_tests_properties(${name}_smoke PROPERTIES TIMEOUT 1800)
 endforeach()

@@ -56,11 +56,23 @@ Memory& Bf537Map::prepare(Environment env) {
   return mem_;
 }
 
+namespace {
+
+// Without the memcmp interceptor: this runs over every resident page.
+bool page_is_zero(const uint8_t* page) {
+  const uint64_t* w = reinterpret_cast<const uint64_t*>(page);
+  uint64_t acc = 0;
+  for (size_t k = 0; k < Memory::kPageSize / 8; ++k) acc |= w[k];
+  return acc == 0;
+}
+
+}  // namespace
+
 void Bf537Map::wipe() {
   // Zeroes the pages that are resident (the only ones a run can have
   // written) and keeps them: a madvise(MADV_DONTNEED) per input, and the
-  // page faults after it, cost more than the run. When too many pages have
-  // piled up they are all dropped.
+  // page faults after it, cost more than the run. When more than a few
+  // pages have piled up they are all dropped.
   const size_t pages = host_size_ / Memory::kPageSize;
   resident_.resize(pages);
   if (mincore(host_, host_size_, resident_.data()) != 0) {
@@ -68,12 +80,11 @@ void Bf537Map::wipe() {
     std::abort();
   }
   size_t count = 0;
-  static const uint8_t kZero[Memory::kPageSize] = {};
   for (size_t n = 0; n < pages; ++n) {
     if (!(resident_[n] & 1)) continue;
     ++count;
     uint8_t* page = host_ + n * Memory::kPageSize;
-    if (std::memcmp(page, kZero, Memory::kPageSize) != 0) std::memset(page, 0, Memory::kPageSize);
+    if (!page_is_zero(page)) std::memset(page, 0, Memory::kPageSize);
   }
   if (count > kMaxResidentPages) madvise(host_, host_size_, MADV_DONTNEED);
 }

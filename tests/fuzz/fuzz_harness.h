@@ -47,7 +47,7 @@ class Bf537Map {
   isa::Memory mem_;
   Region regions_[5];
   void wipe();
-  static constexpr size_t kMaxResidentPages = 2048;
+  static constexpr size_t kMaxResidentPages = 64;
   uint8_t* host_ = nullptr;
   size_t host_size_ = 0;
   std::vector<unsigned char> resident_;
