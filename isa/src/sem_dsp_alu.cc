@@ -415,6 +415,7 @@ void acc_neg(Cpu& cpu, const AluFields& f) {
     s.set_acc(1, sat_s40(-s.acc(1)));
     return;
   }
+  if (f.aop == 2) cpu.illegal_instruction();  // there is no A2
   const int64_t src = s.acc(f.aop);
   bool ovf = false;
   s.set_acc(f.HL, sat_s40(-src, &ovf));

@@ -310,12 +310,8 @@ void bitfield(Cpu& cpu, const ShiftFields& f) {
     uint32_t fg = (ctl >> 16) & mask;
     if (f.sop == 3) {  // sign-extend the field over everything above it
       mask = ~0u;
-      if (len <= 16) {
-        fg = uint32_t(int32_t(int16_t(uint16_t(fg << (16 - len)))) >> (16 - len));
-      } else {
-        // Fields longer than 16 bits keep the 16-bit field, sign-extended from bit 15
-        fg = uint32_t(int32_t(int16_t(uint16_t(fg))));
-      }
+      // Longer fields than the 16 bits Rt.H holds deposit zeros (as the GNU sim).
+      fg = len > 16 ? 0 : uint32_t(int32_t(int16_t(uint16_t(fg << (16 - len)))) >> (16 - len));
     }
     r = (src & ~(mask << pos)) | (fg << pos);
   }
@@ -505,7 +501,7 @@ void shift_vector_imm(Cpu& cpu, const ShiftFields& f, unsigned immag, unsigned n
       v = uint32_t(lshiftrt(a, v, unsigned(sext(newimmag, 5)), 16));
     } else if (f.sop == 2) {  // << (V)
       v = uint32_t(lshift(a, v, unsigned(sext(immag, 5)), 16, false, true));
-    } else if (f.sop == 0 || bit8) {  // >>> (V[,S]); 17..31 encode left shifts
+    } else if (f.sop != 3) {  // >>> (V) or, with bit 8, (V,S); 17..31 encode left shifts
       if (newimmag > 16) {
         v = uint32_t(lshift(a, v, 16 - (newimmag & 0xF), 16, false, true));
         sign_check = true;

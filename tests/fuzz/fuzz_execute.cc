@@ -24,8 +24,8 @@ using namespace orgsim::isa;
 using namespace orgsim::fuzz;
 
 constexpr uint32_t kVirtualCode = 0x00400000;
-constexpr uint32_t kMaxCode = 0x10000;              // L1 code A+B: 64 KiB
-constexpr uint32_t kStubs = kL1Code + kMaxCode;     // in the L1 instruction cache area
+constexpr uint32_t kMaxCode = 0x10000;           // L1 code A+B: 64 KiB
+constexpr uint32_t kStubs = kL1Code + kMaxCode;  // in the L1 instruction cache area
 constexpr uint64_t kBundles = 2000;
 constexpr unsigned kSlidingWords = 16;
 
@@ -56,7 +56,8 @@ void disassemble_all(const uint16_t* words, unsigned n, uint32_t base) {
       available = is_multi_issue(words[k]) && count >= 4 ? 4 : 2;
     }
     const Bundle b = decode_bundle(words + k, available);
-    if (disassemble_bundle(b, pc).empty()) finding("empty bundle disassembly", pc, words + k, count);
+    if (disassemble_bundle(b, pc).empty())
+      finding("empty bundle disassembly", pc, words + k, count);
   }
   // Straight-line, as objdump walks a section, with immediate tracking.
   DisasmState state;

@@ -57,6 +57,10 @@ def builtin_code():
         w(0xc803, 0x1800, 0x9100, 0x0000, 0x0001),
         # P0 = 1; EXCPT 0; RTX; RTI;
         w(0x6808, 0x00a0, 0x0012, 0x0011),
+        # Regressions (fuzz_execute findings, see docs/fuzzing.md): the
+        # accumulator negate/abs encodings with aop = 2 read a nonexistent A2.
+        w(0xc40e, 0x803f),
+        w(0xc430, 0x8c06),
     ]
 
 
