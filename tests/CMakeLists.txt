@@ -59,7 +59,8 @@ endif()
 
 # The GNU simulator's Blackfin test suite (gdb sim/testsuite/bfin) on
 # orgsim-run. Known failures are tolerated: the test passes when at least
-# --expect-min-pass tests pass (raise it as the simulator improves).
+# --expect-min-pass tests pass (823 of 831: all but the 4 memory-DMA .c
+# tests, which need the platform DMA controller; the 4 suite xfails are skipped).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME isa_gnu_suite
@@ -67,7 +68,7 @@ if(Python3_FOUND)
             --sim $<TARGET_FILE:orgsim-run>
             --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
             --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite
-            --jobs 2 --expect-min-pass 820)
+            --jobs 2 --expect-min-pass 823)
   set_tests_properties(isa_gnu_suite PROPERTIES TIMEOUT 3600)
 endif()
 

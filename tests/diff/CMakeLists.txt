@@ -4,7 +4,10 @@
 # minimum number of passing cases; raise it as the simulator improves (and drop
 # --expect-min-pass once every case passes).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-set(ORGSIM_DIFF_MIN_PASS 0)
+# 333 of 339 pass: the 6 open cases are abort() (reference reports death by
+# signal 6, orgsim-run exits 128+6) and a read-after-lseek case where the two
+# simulators disagree; both are being looked into.
+set(ORGSIM_DIFF_MIN_PASS 333)
 add_test(NAME isa_diff
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_diff.py
           --build-dir ${CMAKE_BINARY_DIR}
