@@ -43,7 +43,9 @@ uint64_t lshiftrt(Astat& a, uint64_t val, unsigned cnt, unsigned size) {
 // saturation. V is the loss of significant bits (when `overflow`); callers
 // add their own sign-change check where the instruction has one.
 uint64_t lshift(Astat& a, uint64_t val, unsigned cnt, unsigned size, bool saturate, bool overflow) {
-  if (cnt > 63) cnt = 63;  // only from encodings the assembler never emits
+  // Negative counts (encodings the assembler never emits) act modulo 64, as
+  // in the GNU sim.
+  cnt &= 63;
   const unsigned real_cnt = cnt > size ? size : cnt;
   uint64_t r = val << real_cnt;
   // The bits pushed out above `size` must all be copies of the new sign bit.

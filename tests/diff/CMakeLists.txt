@@ -4,10 +4,9 @@
 # minimum number of passing cases; raise it as the simulator improves (and drop
 # --expect-min-pass once every case passes).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-# 333 of 339 pass: the 6 open cases are abort() (reference reports death by
-# signal 6, orgsim-run exits 128+6) and a read-after-lseek case where the two
-# simulators disagree; both are being looked into.
-set(ORGSIM_DIFF_MIN_PASS 333)
+# 354 of 357 pass: the open case is sys_file_lowlevel (read after lseek:
+# orgsim-run reads 4 bytes, the reference 0), at all three optimisation levels.
+set(ORGSIM_DIFF_MIN_PASS 354)
 add_test(NAME isa_diff
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_diff.py
           --build-dir ${CMAKE_BINARY_DIR}

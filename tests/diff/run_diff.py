@@ -12,7 +12,7 @@ A case may carry header comments (anywhere in its first 30 lines):
   // diff-cflags: -DFOO     extra compiler flags
 
 Each run gets its own empty directory as cwd (and as orgsim-run's sandbox);
-stdin is /dev/null. ELF files are cached by a hash of source, flags and
+stdin is /dev/null. A run killed by signal N counts as exit status 128+N. ELF files are cached by a hash of source, flags and
 compiler under <build-dir>/diff-cache.
 
 The last line printed is exactly `N passed, N failed`.
@@ -125,7 +125,10 @@ def run_prog(cmd_tmpl, elf, args, rundir, timeout):
     try:
         r = subprocess.run(cmd, cwd=rundir, stdin=subprocess.DEVNULL, capture_output=True,
                            timeout=timeout)
-        return Run(r.returncode, r.stdout, r.stderr)
+        # bfin-elf-run re-raises a guest abort() on itself while orgsim-run exits
+        # 128+N: compare statuses as a shell sees them.
+        status = 128 - r.returncode if r.returncode < 0 else r.returncode
+        return Run(status, r.stdout, r.stderr)
     except subprocess.TimeoutExpired as e:
         return Run(None, e.stdout or b"", e.stderr or b"", timed_out=True)
     except OSError as e:

@@ -1,4 +1,6 @@
 /* POSIX-style low-level file calls: open/write/lseek/read/close/unlink/stat/fstat. */
+/* Note: libgloss-bfin's _unlink passes the path itself in R0 where the simulators
+   expect the address of an argument block, so remove()/unlink() fail (both sims). */
 #include <fcntl.h>
 #include <stdio.h>
 #include <string.h>

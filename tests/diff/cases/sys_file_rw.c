@@ -1,5 +1,7 @@
 /* stdio file I/O through the syscall layer: fopen/fwrite/fclose/fopen/fread/fseek/ftell,
    append mode, remove; all in the current directory. */
+/* Note: libgloss-bfin's _unlink passes the path itself in R0 where the simulators
+   expect the address of an argument block, so remove()/unlink() fail (both sims). */
 #include <stdio.h>
 #include <string.h>
 
