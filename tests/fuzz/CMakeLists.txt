@@ -18,11 +18,19 @@ foreach(src ${isa_sources})
   endif()
   list(APPEND isa_fuzz_sources ${src})
 endforeach()
+# CMP tracing lets libFuzzer solve comparisons with constants; it costs about
+# a third of the run time. Long campaigns on corpora whose coverage has
+# levelled off turn it off (docs/fuzzing.md).
+option(ORGSIM_FUZZ_TRACE_CMP "Instrument comparisons for libFuzzer (trace-cmp)" ON)
+set(fuzz_coverage -fsanitize=fuzzer-no-link)
+if(NOT ORGSIM_FUZZ_TRACE_CMP)
+  list(APPEND fuzz_coverage -fno-sanitize-coverage=trace-cmp)
+endif()
 add_library(orgsim_isa_fuzz STATIC ${isa_fuzz_sources})
 target_include_directories(orgsim_isa_fuzz PUBLIC ${isa_dir}/include)
 target_compile_options(orgsim_isa_fuzz
   PUBLIC ${fuzz_sanitizers} -fno-omit-frame-pointer -g
-  PRIVATE -fsanitize=fuzzer-no-link -O1)
+  PRIVATE ${fuzz_coverage} -O2)
 target_link_options(orgsim_isa_fuzz PUBLIC -fsanitize=fuzzer,address,undefined)
 
 # The harness is sanitized but not coverage-instrumented: its loops are not

@@ -58,8 +58,10 @@ Memory& Bf537Map::prepare(Environment env) {
 
 namespace {
 
-// Without the memcmp interceptor: this runs over every resident page.
-bool page_is_zero(const uint8_t* page) {
+// Without the memcmp interceptor and without ASan checks on every load: this
+// runs over every resident page of a mapping ASan never poisons, and was a
+// tenth of the fuzzer's time.
+__attribute__((no_sanitize("address"))) bool page_is_zero(const uint8_t* page) {
   const uint64_t* w = reinterpret_cast<const uint64_t*>(page);
   uint64_t acc = 0;
   for (size_t k = 0; k < Memory::kPageSize / 8; ++k) acc |= w[k];
