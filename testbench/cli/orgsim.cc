@@ -6,6 +6,7 @@
 //   orgsim help | --help, orgsim version
 // `run` hands over to orgsim-run, installed beside this binary, so both tools
 // behave identically. Manual: docs/orgsim.1.md.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,7 +17,6 @@
 #include <cstring>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 namespace {
@@ -67,7 +67,14 @@ std::string orgsim_run_path() {
   return "orgsim-run";
 }
 
-int run_child(const std::vector<std::string>& args) {
+// Runs args and returns its exit status. With `out`, the child's stdout is
+// collected there (stderr passes through either way).
+int run_child(const std::vector<std::string>& args, std::string* out = nullptr) {
+  int fds[2] = {-1, -1};
+  if (out && pipe(fds) != 0) {
+    std::perror("orgsim: pipe");
+    return 125;
+  }
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -78,9 +85,25 @@ int run_child(const std::vector<std::string>& args) {
     return 125;
   }
   if (pid == 0) {
+    if (out) {
+      close(fds[0]);
+      dup2(fds[1], 1);
+      close(fds[1]);
+    }
     execvp(argv[0], argv.data());
     std::fprintf(stderr, "orgsim: cannot run %s: %s\n", argv[0], std::strerror(errno));
     _exit(127);
+  }
+  if (out) {
+    close(fds[1]);
+    char buf[4096];
+    for (;;) {
+      const ssize_t n = read(fds[0], buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      out->append(buf, size_t(n));
+    }
+    close(fds[0]);
   }
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) return 125;
@@ -119,8 +142,7 @@ int cmd_demo(int argc, char** argv) {
     return 126;
   }
   std::printf("orgsim demo: running %s on the simulated BF537\n", hello.c_str());
-  const int status =
-      run_child({orgsim_run_path(), "--max-insns", "100000000", "--stats", hello});
+  const int status = run_child({orgsim_run_path(), "--max-insns", "100000000", "--stats", hello});
   std::printf("orgsim demo: program exited with status %d\n", status);
   if (status != 0) return status;
   // The product's point: vision kernels of the thesis, timed on the
@@ -128,9 +150,9 @@ int cmd_demo(int argc, char** argv) {
   std::printf("\norgsim demo: vision kernels on the simulated BF537 (cycle model on)\n");
   std::fflush(stdout);
   std::string dir_arg = bfin_dir;
-  const char* bench_args[] = {"--bfin-dir",  dir_arg.c_str(), "--kernels",
-                              "path_finder,seg_avoid,find_led,sobel",
-                              "--sizes",     "160x120,320x240", "--placement", "sdram"};
+  const char* bench_args[] = {
+      "--bfin-dir", dir_arg.c_str(),   "--kernels",   "path_finder,seg_avoid,find_led,sobel",
+      "--sizes",    "160x120,320x240", "--placement", "sdram"};
   std::vector<char*> argv_bench;
   for (const char* a : bench_args) argv_bench.push_back(const_cast<char*>(a));
   return cmd_bench_vision(int(argv_bench.size()), argv_bench.data());
@@ -200,46 +222,6 @@ struct BenchSkip {
   std::string kernel, size;
   uint64_t needs = 0;
 };
-
-// Runs args, returns its exit status and its stdout in *out (stderr passes
-// through).
-int run_capture(const std::vector<std::string>& args, std::string* out) {
-  int fds[2];
-  if (pipe(fds) != 0) {
-    std::perror("orgsim: pipe");
-    return 125;
-  }
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    std::perror("orgsim: fork");
-    return 125;
-  }
-  if (pid == 0) {
-    close(fds[0]);
-    dup2(fds[1], 1);
-    close(fds[1]);
-    execvp(argv[0], argv.data());
-    std::fprintf(stderr, "orgsim: cannot run %s: %s\n", argv[0], std::strerror(errno));
-    _exit(127);
-  }
-  close(fds[1]);
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = read(fds[0], buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    out->append(buf, size_t(n));
-  }
-  close(fds[0]);
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return 125;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + WTERMSIG(status);
-}
 
 // A comma-separated list of [a-z0-9_x] items, passed on to the firmware.
 bool valid_list(const std::string& s) {
@@ -333,8 +315,8 @@ int cmd_bench_vision(int argc, char** argv) {
                  elf.c_str());
     return 126;
   }
-  std::vector<std::string> args{orgsim_run_path(), "--environment", "operating", "--caches",
-                                "all", "--timing", "on", elf};
+  std::vector<std::string> args{
+      orgsim_run_path(), "--environment", "operating", "--caches", "all", "--timing", "on", elf};
   if (list) {
     args.emplace_back("list");
   } else {
@@ -344,7 +326,7 @@ int cmd_bench_vision(int argc, char** argv) {
     args.push_back("hs_iterations=" + std::to_string(hs_iterations));
   }
   std::string output;
-  const int status = run_capture(args, &output);
+  const int status = run_child(args, &output);
 
   std::vector<BenchRow> rows;
   std::vector<BenchSkip> skips;
@@ -390,9 +372,10 @@ int cmd_bench_vision(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("orgsim bench vision: simulated BF537 core (orgsim-run cycle model), %g MHz;\n"
-              "one frame per row, code in the I-cache, frame data not in the D-cache\n\n",
-              mhz);
+  std::printf(
+      "orgsim bench vision: simulated BF537 core (orgsim-run cycle model), %g MHz;\n"
+      "one frame per row, code in the I-cache, frame data not in the D-cache\n\n",
+      mhz);
   std::printf("%-18s %-8s %-6s %14s %10s %9s  %s\n", "kernel", "size", "frame", "cycles", "ms",
               "FPS", "thesis (hardware)");
   for (const BenchRow& r : rows) {
@@ -404,8 +387,9 @@ int cmd_bench_vision(int argc, char** argv) {
                 r.rc ? "  (kernel status != 0)" : "");
   }
   if (!skips.empty()) {
-    std::printf("\nnot measured in L1 (the input frames do not fit in L1 data SRAM: 32 KB in\n"
-                "bank B + 16 KB in bank A with the data cache on):");
+    std::printf(
+        "\nnot measured in L1 (the input frames do not fit in L1 data SRAM: 32 KB in\n"
+        "bank B + 16 KB in bank A with the data cache on):");
     std::string last;
     for (const BenchSkip& s : skips) {
       if (s.size != last) std::printf("\n  %s:", s.size.c_str());
@@ -414,9 +398,10 @@ int cmd_bench_vision(int argc, char** argv) {
     }
     std::printf("\n");
   }
-  std::printf("\nthesis (hardware): SRV-1 robot, BF537 at 500 MHz under uClinux (figures.md\n"
-              "section 3); library goal >= 40 FPS per kernel (thesis 1.1). The parameters\n"
-              "of the thesis' runs are not all known: compare orders of magnitude.\n");
+  std::printf(
+      "\nthesis (hardware): SRV-1 robot, BF537 at 500 MHz under uClinux (figures.md\n"
+      "section 3); library goal >= 40 FPS per kernel (thesis 1.1). The parameters\n"
+      "of the thesis' runs are not all known: compare orders of magnitude.\n");
 
   if (!json.empty()) {
     std::FILE* f = std::fopen(json.c_str(), "w");
@@ -431,8 +416,10 @@ int cmd_bench_vision(int argc, char** argv) {
       const ThesisFigure* t = thesis_figure(r.kernel, r.size);
       std::fprintf(f,
                    "%s\n    {\"kernel\": \"%s\", \"size\": \"%s\", \"placement\": \"%s\", "
-                   "\"cycles\": %" PRIu64 ", \"ms\": %.6f, \"fps\": %.3f, \"rc\": %d, "
-                   "\"l1_bytes\": %" PRIu64 ", \"ext_bytes\": %" PRIu64 ", \"out\": \"%s\", "
+                   "\"cycles\": %" PRIu64
+                   ", \"ms\": %.6f, \"fps\": %.3f, \"rc\": %d, "
+                   "\"l1_bytes\": %" PRIu64 ", \"ext_bytes\": %" PRIu64
+                   ", \"out\": \"%s\", "
                    "\"thesis\": ",
                    k ? "," : "", json_escape(r.kernel).c_str(), json_escape(r.size).c_str(),
                    json_escape(r.placement).c_str(), r.cycles, double(r.cycles) / (mhz * 1e3),

@@ -3,89 +3,14 @@
 // from the Programming Reference and checked against the GNU simulator.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
-#include <vector>
 
-#include "asm_harness.h"
+#include "snippet.h"
 
 using namespace orgsim;
+using namespace orgsim::test;
 
 namespace {
-
-// Snippets run to the DBGHALT the harness appends. In the virtual
-// environment an exception ends the run as a Fault stop with its cause. While
-// DBGHALT itself is not implemented it faults as an undefined instruction;
-// that counts as reaching the end.
-class Snippet : public ::testing::Test {
- protected:
-  static constexpr unsigned kMaxBundles = 3000;
-
-  uint16_t halfword(uint32_t addr) {
-    uint16_t v = 0;
-    m.mem.read(addr, v);
-    return v;
-  }
-  static uint16_t dbghalt_opcode() {
-    static const uint16_t op = [] {
-      const std::vector<uint8_t> code = test::assemble("dbghalt;");
-      return uint16_t(code[0] | code[1] << 8);
-    }();
-    return op;
-  }
-
-  // Runs `src`; returns the EXCAUSE of the exception it raised, or -1 when it
-  // reached the final DBGHALT.
-  int execute(const std::string& src) {
-    const isa::StopReason r = m.run(src, kMaxBundles);
-    if (r == isa::StopReason::Exited) return -1;
-    EXPECT_EQ(r, isa::StopReason::Fault) << m.cpu.stop_message();
-    const int cause = m.cpu.fault_excause();
-    fault_pc = m.cpu.fault_pc();
-    if (cause == isa::EXC_UNDEF_INSN && halfword(fault_pc) == dbghalt_opcode()) return -1;
-    return cause;
-  }
-  // Runs `src`, which must execute without an exception.
-  void run(const std::string& src) {
-    const int cause = execute(src);
-    ASSERT_EQ(cause, -1) << "exception 0x" << std::hex << cause << " at 0x" << fault_pc;
-  }
-  // Runs `src`, which must raise an exception; returns its EXCAUSE.
-  int fault(const std::string& src) {
-    const int cause = execute(src);
-    EXPECT_NE(cause, -1) << "no exception";
-    return cause;
-  }
-
-  isa::CpuState& s() { return m.cpu.s; }
-  uint32_t r(unsigned n) { return s().dpreg[n]; }
-  uint32_t p(unsigned n) { return s().dpreg[8 + n]; }
-  uint32_t astat() { return s().astat.pack(); }
-
-  test::AsmMachine m;
-  uint32_t fault_pc = 0;
-};
-
-// Loads a 32-bit constant into any register LDIMMhalf can address.
-std::string li(const std::string& reg, uint32_t v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s.H = 0x%04x; %s.L = 0x%04x;\n", reg.c_str(), v >> 16,
-                reg.c_str(), v & 0xFFFF);
-  return buf;
-}
-
-// A 64-bit bundle "MNOP || a || b" from raw 16-bit encodings.
-std::string mnop_bundle(uint16_t a, uint16_t b) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, ".dw 0xc803, 0x1800, 0x%04x, 0x%04x;\n", a, b);
-  return buf;
-}
-
-constexpr uint32_t AZ = 1u << isa::ASTAT_AZ, AN = 1u << isa::ASTAT_AN;
-constexpr uint32_t AC0 = 1u << isa::ASTAT_AC0 | 1u << isa::ASTAT_AC0_COPY;
-constexpr uint32_t V = 1u << isa::ASTAT_V | 1u << isa::ASTAT_V_COPY;
-constexpr uint32_t VS = 1u << isa::ASTAT_VS, CC = 1u << isa::ASTAT_CC;
-constexpr uint32_t AQ = 1u << isa::ASTAT_AQ;
 
 using Alu16 = Snippet;
 
@@ -113,47 +38,47 @@ TEST_F(Alu16, CCflagSignedCompareSetsAzAnAc0) {
   EXPECT_EQ(astat(), 0u);
   // 0x80000000 < 1: the subtraction overflows, AN is the true sign (1).
   run(li("R0", 0x80000000) + li("R1", 1) + "CC = R0 < R1;\n");
-  EXPECT_EQ(astat(), CC | AN | AC0);
+  EXPECT_EQ(astat(), kCC | kAN | kAC0);
   run(li("R0", 7) + li("R1", 7) + "CC = R0 <= R1;\n");
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
   run(li("R0", 7) + li("R1", 7) + "CC = R0 == R1;\n");
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
 }
 
 TEST_F(Alu16, CCflagUnsignedCompareUsesCarry) {
   // 5 < 0xFFFFFFFD unsigned: true; AN is "rhs > lhs" for the unsigned forms.
   run(li("R0", 5) + li("R1", 0xFFFFFFFD) + "CC = R0 < R1 (IU);\n");
-  EXPECT_EQ(astat(), CC | AN);
+  EXPECT_EQ(astat(), kCC | kAN);
   run(li("R0", 0xFFFFFFFD) + li("R1", 5) + "CC = R0 <= R1 (IU);\n");
-  EXPECT_EQ(astat(), AC0);
+  EXPECT_EQ(astat(), kAC0);
   run(li("R0", 4) + "CC = R0 <= 4 (IU);\n");
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
 }
 
 TEST_F(Alu16, CCflagImmediates) {
   run(li("R0", 0xFFFFFFFC) + "CC = R0 == -4;\n");
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
   run(li("R0", 0xFFFFFFFC) + "CC = R0 < 3;\n");
-  EXPECT_EQ(astat(), CC | AN | AC0);  // AC0 is the unsigned view: 3 <= 0xFFFFFFFC
+  EXPECT_EQ(astat(), kCC | kAN | kAC0);  // AC0 is the unsigned view: 3 <= 0xFFFFFFFC
   run(li("R0", 6) + "CC = R0 < 7 (IU);\n");
-  EXPECT_EQ(astat(), CC | AN);
+  EXPECT_EQ(astat(), kCC | kAN);
 }
 
 TEST_F(Alu16, PointerComparesOnlySetCC) {
   run(li("R0", 1) + li("R1", 2) + "CC = R0 < R1;\n" +  // AN=1, CC=1
       li("P0", 9) + li("P1", 9) + "CC = P0 < P1;\n");
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("P0", 1) + "CC = P0 <= 1 (IU);\n");
-  EXPECT_EQ(astat(), CC);
+  EXPECT_EQ(astat(), kCC);
 }
 
 TEST_F(Alu16, AccumulatorCompares) {
   run("CC = A0 == A1;\n");
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
   run("CC = A0 < A1;\n");
-  EXPECT_EQ(astat(), AZ | AC0);
+  EXPECT_EQ(astat(), kAZ | kAC0);
   run("CC = A0 <= A1;\n");
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
   EXPECT_EQ(fault(".dw 0x0a81;\n"), isa::EXC_UNDEF_INSN);  // x != 0
   EXPECT_EQ(fault(".dw 0x0e80;\n"), isa::EXC_UNDEF_INSN);  // immediate form
 }
@@ -175,10 +100,10 @@ TEST_F(Alu16, CC2statMovesBitsBothWays) {
       "CC = R0 == 3;\n CC = AN;\n AV0 = CC;\n CC |= AZ;\n AQ = CC;\n"
       "CC ^= AC0;\n AN |= CC;\n");
   // CC: AN(0) -> 0; AV0 = 0; CC |= AZ -> 1; AQ = 1; CC ^= AC0 -> 0; AN |= 0.
-  EXPECT_EQ(astat(), AZ | AC0 | AQ);
+  EXPECT_EQ(astat(), kAZ | kAC0 | kAQ);
   run(li("R0", 3) + "CC = R0 == 3;\n AC0 &= CC;\n V = CC;\n CC &= AV1;\n");
   // A whole-ASTAT write: V changes, its copy in bit 3 does not.
-  EXPECT_EQ(astat(), AZ | AC0 | 1u << isa::ASTAT_V);
+  EXPECT_EQ(astat(), kAZ | kAC0 | 1u << isa::ASTAT_V);
   EXPECT_EQ(fault(".dw 0x0305;\n"), isa::EXC_UNDEF_INSN);  // CC = CC
 }
 
@@ -187,7 +112,7 @@ TEST_F(Alu16, CC2statMovesBitsBothWays) {
 TEST_F(Alu16, RegisterShifts) {
   run(li("R0", 0x80000010) + li("R1", 4) + "R0 >>>= R1;\n");
   EXPECT_EQ(r(0), 0xF8000001u);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("R0", 0x80000010) + li("R1", 33) + "R0 >>>= R1;\n");
   EXPECT_EQ(r(0), 0xFFFFFFFFu);
   run(li("R0", 0x80000010) + li("R1", 4) + "R0 >>= R1;\n");
@@ -196,19 +121,19 @@ TEST_F(Alu16, RegisterShifts) {
   // Counts past 31 zero the result but leave the flags alone.
   run(li("R0", 0x80000010) + li("R1", 32) + "CC = R1 == R1;\n R0 >>= R1;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), CC | AZ | AC0);
+  EXPECT_EQ(astat(), kCC | kAZ | kAC0);
   run(li("R0", 0x40000001) + li("R1", 1) + "R0 <<= R1;\n");
   EXPECT_EQ(r(0), 0x80000002u);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("R0", 3) + li("R1", 40) + "R0 <<= R1;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ);
+  EXPECT_EQ(astat(), kAZ);
 }
 
 TEST_F(Alu16, ShiftsClearVButNotVS) {
   run(li("R0", 0x7FFFFFFF) + "R0 += 1;\n R0 >>= 1;\n");  // overflow then shift
   EXPECT_EQ(r(0), 0x40000000u);
-  EXPECT_EQ(astat(), VS);
+  EXPECT_EQ(astat(), kVS);
 }
 
 TEST_F(Alu16, MultiplyAndShiftAdd) {
@@ -221,16 +146,16 @@ TEST_F(Alu16, MultiplyAndShiftAdd) {
   // Bits 31:30 = 01 before the shift: overflow.
   run(li("R0", 0x30000000) + li("R1", 0x10000000) + "R0 = (R0 + R1) << 1;\n");
   EXPECT_EQ(r(0), 0x80000000u);
-  EXPECT_EQ(astat(), AN | V | VS);
+  EXPECT_EQ(astat(), kAN | kV | kVS);
   run(li("R0", 0x20000000) + li("R1", 0x20000000) + "R0 = (R0 + R1) << 2;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ | V | VS);
+  EXPECT_EQ(astat(), kAZ | kV | kVS);
 }
 
 TEST_F(Alu16, DivsDivqSteps) {
   run(li("R0", 0x80001234) + li("R1", 3) + "DIVS (R0, R1);\n");
   EXPECT_EQ(r(0), 0x00002469u);
-  EXPECT_EQ(astat(), AQ);
+  EXPECT_EQ(astat(), kAQ);
   run(li("R0", 0x80001234) + li("R1", 3) + "DIVS (R0, R1);\n DIVQ (R0, R1);\n");
   EXPECT_EQ(r(0), 0x000648D3u);
   EXPECT_EQ(astat(), 0u);
@@ -248,31 +173,31 @@ TEST_F(Alu16, IntegerDivisionLoop) {
 TEST_F(Alu16, ExtendNegateNot) {
   run(li("R1", 0x12348765) + "R0 = R1.L (X);\n");
   EXPECT_EQ(r(0), 0xFFFF8765u);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("R1", 0x12348765) + "R0 = R1.L (Z);\n");
   EXPECT_EQ(r(0), 0x8765u);
   run(li("R1", 0x12348765) + "R0 = R1.B (X);\n");
   EXPECT_EQ(r(0), 0x65u);
   run(li("R1", 0x12348700) + "R0 = R1.B (Z);\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ);
+  EXPECT_EQ(astat(), kAZ);
   run(li("R1", 0x12348785) + "R0 = R1.B (X);\n");
   EXPECT_EQ(r(0), 0xFFFFFF85u);
   run(li("R1", 0x0000FFFF) + "R0 = ~R1;\n");
   EXPECT_EQ(r(0), 0xFFFF0000u);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
 }
 
 TEST_F(Alu16, Negate) {
   run(li("R1", 5) + "R0 = -R1;\n");
   EXPECT_EQ(r(0), 0xFFFFFFFBu);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run("R0 = -R1;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ | AC0);
+  EXPECT_EQ(astat(), kAZ | kAC0);
   run(li("R1", 0x80000000) + "R0 = -R1;\n");
   EXPECT_EQ(r(0), 0x80000000u);
-  EXPECT_EQ(astat(), AN | V | VS);
+  EXPECT_EQ(astat(), kAN | kV | kVS);
 }
 
 TEST_F(Alu16, ALU2opUndefinedOpcodes) {
@@ -310,19 +235,19 @@ TEST_F(Alu16, BitReversedPointerAdd) {
 TEST_F(Alu16, Comp3opAddSubFlags) {
   run(li("R1", 0x7FFFFFFF) + li("R2", 1) + "R0 = R1 + R2;\n");
   EXPECT_EQ(r(0), 0x80000000u);
-  EXPECT_EQ(astat(), AN | V | VS);
+  EXPECT_EQ(astat(), kAN | kV | kVS);
   run(li("R1", 0xFFFFFFFF) + li("R2", 1) + "R0 = R1 + R2;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ | AC0);
+  EXPECT_EQ(astat(), kAZ | kAC0);
   run(li("R1", 5) + li("R2", 7) + "R0 = R1 - R2;\n");
   EXPECT_EQ(r(0), 0xFFFFFFFEu);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("R1", 0x80000000) + li("R2", 1) + "R0 = R1 - R2;\n");
   EXPECT_EQ(r(0), 0x7FFFFFFFu);
-  EXPECT_EQ(astat(), AC0 | V | VS);
+  EXPECT_EQ(astat(), kAC0 | kV | kVS);
   // VS is sticky; V follows each result.
   run(li("R1", 0x80000000) + li("R2", 1) + "R0 = R1 - R2;\n R3 = R2 + R2;\n");
-  EXPECT_EQ(astat(), VS);
+  EXPECT_EQ(astat(), kVS);
 }
 
 TEST_F(Alu16, Comp3opLogicalAndPointer) {
@@ -332,9 +257,9 @@ TEST_F(Alu16, Comp3opLogicalAndPointer) {
   EXPECT_EQ(r(0), 0xF000F000u);
   EXPECT_EQ(r(3), 0xFFF0FFF0u);
   EXPECT_EQ(r(4), 0x0FF00FF0u);
-  EXPECT_EQ(astat(), VS);  // last: ^ gives a positive non-zero result
+  EXPECT_EQ(astat(), kVS);  // last: ^ gives a positive non-zero result
   run(li("R1", 0x0F) + li("R2", 0xF0) + "R0 = R1 & R2;\n");
-  EXPECT_EQ(astat(), AZ);
+  EXPECT_EQ(astat(), kAZ);
   run(li("P1", 0x1000) + li("P2", 3) +
       "P0 = P1 + P2;\n P3 = P1 + (P2 << 1);\n"
       "P4 = P1 + (P2 << 2);\n");
@@ -353,10 +278,10 @@ TEST_F(Alu16, Imm7Forms) {
   EXPECT_EQ(astat(), 0u);
   run("R0 = 1 (X);\n R0 += -1;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ | AC0);
+  EXPECT_EQ(astat(), kAZ | kAC0);
   run(li("R0", 0x7FFFFFF0) + "R0 += 63;\n");
   EXPECT_EQ(r(0), 0x8000002Fu);
-  EXPECT_EQ(astat(), AN | V | VS);
+  EXPECT_EQ(astat(), kAN | kV | kVS);
 }
 
 // --- LOGI2op -----------------------------------------------------------------------
@@ -367,10 +292,10 @@ TEST_F(Alu16, BitOps) {
   EXPECT_EQ(astat(), 0u);
   run(li("R0", 0x7FFFFFFF) + "R7 = R0 + R0;\n BITSET (R0, 31);\n");  // V from the add
   EXPECT_EQ(r(0), 0xFFFFFFFFu);
-  EXPECT_EQ(astat(), AN | VS);
+  EXPECT_EQ(astat(), kAN | kVS);
   run(li("R0", 1) + "BITCLR (R0, 0);\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ);
+  EXPECT_EQ(astat(), kAZ);
   run(li("R0", 1) + "BITTGL (R0, 0);\n BITTGL (R0, 5);\n");
   EXPECT_EQ(r(0), 0x20u);
   EXPECT_EQ(astat(), 0u);
@@ -379,16 +304,16 @@ TEST_F(Alu16, BitOps) {
 TEST_F(Alu16, ImmediateShifts) {
   run(li("R0", 0x80000000) + "R0 >>>= 31;\n");
   EXPECT_EQ(r(0), 0xFFFFFFFFu);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("R0", 0x80000000) + "R0 >>= 31;\n");
   EXPECT_EQ(r(0), 1u);
   EXPECT_EQ(astat(), 0u);
   run(li("R0", 3) + "R0 <<= 31;\n");
   EXPECT_EQ(r(0), 0x80000000u);
-  EXPECT_EQ(astat(), AN);
+  EXPECT_EQ(astat(), kAN);
   run(li("R0", 2) + "R0 <<= 31;\n");
   EXPECT_EQ(r(0), 0u);
-  EXPECT_EQ(astat(), AZ);
+  EXPECT_EQ(astat(), kAZ);
 }
 
 // --- LDIMMhalf ---------------------------------------------------------------------

@@ -5,47 +5,16 @@
 // GNU simulator and its test suite (c_dsp32alu_*).
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 
-#include "asm_harness.h"
+#include "snippet.h"
 
 using namespace orgsim;
+using namespace orgsim::test;
 
 namespace {
 
-constexpr uint32_t bit(isa::AstatBit b) { return 1u << b; }
-constexpr uint32_t kAZ = bit(isa::ASTAT_AZ), kAN = bit(isa::ASTAT_AN);
-constexpr uint32_t kAC0 = bit(isa::ASTAT_AC0) | bit(isa::ASTAT_AC0_COPY);
-constexpr uint32_t kAC1 = bit(isa::ASTAT_AC1);
-constexpr uint32_t kV = bit(isa::ASTAT_V) | bit(isa::ASTAT_V_COPY), kVS = bit(isa::ASTAT_VS);
-constexpr uint32_t kAV0 = bit(isa::ASTAT_AV0), kAV0S = bit(isa::ASTAT_AV0S);
-constexpr uint32_t kAV1 = bit(isa::ASTAT_AV1), kAV1S = bit(isa::ASTAT_AV1S);
-
-// "Rn = value" as two LDIMMhalf instructions.
-std::string li(const std::string& reg, uint32_t v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s.L = 0x%04x; %s.H = 0x%04x;\n", reg.c_str(), v & 0xFFFF,
-                reg.c_str(), v >> 16);
-  return buf;
-}
-
-class DspAlu : public ::testing::Test {
- protected:
-  void run(const std::string& src) {
-    ASSERT_EQ(m.run(src, 2000), isa::StopReason::Exited) << m.cpu.stop_message();
-  }
-  unsigned fault(const std::string& src) {
-    EXPECT_EQ(m.run(src, 2000), isa::StopReason::Fault);
-    return m.cpu.fault_excause();
-  }
-  uint32_t r(unsigned n) const { return m.cpu.s.dpreg[n]; }
-  uint32_t astat() const { return m.cpu.s.astat.pack(); }
-  int64_t acc(unsigned n) const { return m.cpu.s.acc(n); }
-  uint64_t acc_bits(unsigned n) const { return uint64_t(acc(n)) & 0xFFFFFFFFFFull; }
-
-  test::AsmMachine m;
-};
+using DspAlu = Snippet;
 
 // --- 16-bit lanes -------------------------------------------------------------
 

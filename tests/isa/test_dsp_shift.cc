@@ -8,23 +8,13 @@
 #include <cstdio>
 #include <string>
 
-#include "asm_harness.h"
+#include "snippet.h"
 
 using namespace orgsim;
+using namespace orgsim::test;
 
 namespace {
 
-constexpr uint32_t bit(isa::AstatBit b) { return 1u << b; }
-constexpr uint32_t kAZ = bit(isa::ASTAT_AZ), kAN = bit(isa::ASTAT_AN);
-constexpr uint32_t kCC = bit(isa::ASTAT_CC);
-constexpr uint32_t kV = bit(isa::ASTAT_V) | bit(isa::ASTAT_V_COPY), kVS = bit(isa::ASTAT_VS);
-
-std::string li(const std::string& reg, uint32_t v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s.L = 0x%04x; %s.H = 0x%04x;\n", reg.c_str(), v & 0xFFFF,
-                reg.c_str(), v >> 16);
-  return buf;
-}
 // An = value (40 bits) through R7.
 std::string lacc(unsigned n, uint64_t v) {
   char buf[160];
@@ -33,21 +23,7 @@ std::string lacc(unsigned n, uint64_t v) {
   return buf;
 }
 
-class DspShift : public ::testing::Test {
- protected:
-  void run(const std::string& src) {
-    ASSERT_EQ(m.run(src, 2000), isa::StopReason::Exited) << m.cpu.stop_message();
-  }
-  unsigned fault(const std::string& src) {
-    EXPECT_EQ(m.run(src, 2000), isa::StopReason::Fault);
-    return m.cpu.fault_excause();
-  }
-  uint32_t r(unsigned n) const { return m.cpu.s.dpreg[n]; }
-  uint32_t astat() const { return m.cpu.s.astat.pack(); }
-  uint64_t acc_bits(unsigned n) const { return uint64_t(m.cpu.s.acc(n)) & 0xFFFFFFFFFFull; }
-
-  test::AsmMachine m;
-};
+using DspShift = Snippet;
 
 // --- by register -----------------------------------------------------------------
 

@@ -4,89 +4,14 @@
 // out by hand from the Programming Reference and the GNU simulator.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
-#include <vector>
 
-#include "asm_harness.h"
+#include "snippet.h"
 
 using namespace orgsim;
+using namespace orgsim::test;
 
 namespace {
-
-// Snippets run to the DBGHALT the harness appends. In the virtual
-// environment an exception ends the run as a Fault stop with its cause. While
-// DBGHALT itself is not implemented it faults as an undefined instruction;
-// that counts as reaching the end.
-class Snippet : public ::testing::Test {
- protected:
-  static constexpr unsigned kMaxBundles = 3000;
-
-  uint16_t halfword(uint32_t addr) {
-    uint16_t v = 0;
-    m.mem.read(addr, v);
-    return v;
-  }
-  static uint16_t dbghalt_opcode() {
-    static const uint16_t op = [] {
-      const std::vector<uint8_t> code = test::assemble("dbghalt;");
-      return uint16_t(code[0] | code[1] << 8);
-    }();
-    return op;
-  }
-
-  // Runs `src`; returns the EXCAUSE of the exception it raised, or -1 when it
-  // reached the final DBGHALT.
-  int execute(const std::string& src) {
-    const isa::StopReason r = m.run(src, kMaxBundles);
-    if (r == isa::StopReason::Exited) return -1;
-    EXPECT_EQ(r, isa::StopReason::Fault) << m.cpu.stop_message();
-    const int cause = m.cpu.fault_excause();
-    fault_pc = m.cpu.fault_pc();
-    if (cause == isa::EXC_UNDEF_INSN && halfword(fault_pc) == dbghalt_opcode()) return -1;
-    return cause;
-  }
-  // Runs `src`, which must execute without an exception.
-  void run(const std::string& src) {
-    const int cause = execute(src);
-    ASSERT_EQ(cause, -1) << "exception 0x" << std::hex << cause << " at 0x" << fault_pc;
-  }
-  // Runs `src`, which must raise an exception; returns its EXCAUSE.
-  int fault(const std::string& src) {
-    const int cause = execute(src);
-    EXPECT_NE(cause, -1) << "no exception";
-    return cause;
-  }
-
-  isa::CpuState& s() { return m.cpu.s; }
-  uint32_t r(unsigned n) { return s().dpreg[n]; }
-  uint32_t p(unsigned n) { return s().dpreg[8 + n]; }
-  uint32_t astat() { return s().astat.pack(); }
-
-  test::AsmMachine m;
-  uint32_t fault_pc = 0;
-};
-
-// Loads a 32-bit constant into any register LDIMMhalf can address.
-std::string li(const std::string& reg, uint32_t v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s.H = 0x%04x; %s.L = 0x%04x;\n", reg.c_str(), v >> 16,
-                reg.c_str(), v & 0xFFFF);
-  return buf;
-}
-
-// A 64-bit bundle "MNOP || a || b" from raw 16-bit encodings.
-std::string mnop_bundle(uint16_t a, uint16_t b) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, ".dw 0xc803, 0x1800, 0x%04x, 0x%04x;\n", a, b);
-  return buf;
-}
-
-constexpr uint32_t AZ = 1u << isa::ASTAT_AZ, AN = 1u << isa::ASTAT_AN;
-constexpr uint32_t AC0 = 1u << isa::ASTAT_AC0 | 1u << isa::ASTAT_AC0_COPY;
-constexpr uint32_t V = 1u << isa::ASTAT_V | 1u << isa::ASTAT_V_COPY;
-constexpr uint32_t VS = 1u << isa::ASTAT_VS, CC = 1u << isa::ASTAT_CC;
-constexpr uint32_t AQ = 1u << isa::ASTAT_AQ;
 
 constexpr uint32_t D = test::AsmMachine::kDataBase;
 
