@@ -1,5 +1,5 @@
 # The organism top level, scenarios and the `orgsim` command-line tool.
-add_executable(orgsim cli/orgsim.cc)
+add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc)
 target_compile_definitions(orgsim PRIVATE
   ORGSIM_VERSION="${PROJECT_VERSION}"
   ORGSIM_DEFAULT_BFIN_DIR="${CMAKE_BINARY_DIR}/bfin")

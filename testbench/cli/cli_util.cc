@@ -1,0 +1,85 @@
+// Helpers shared by the orgsim subcommands (cli.h).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+
+namespace orgsim::cli {
+
+std::string self_dir() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return ".";
+  buf[n] = 0;
+  std::string path(buf);
+  return path.substr(0, path.rfind('/'));
+}
+
+std::string orgsim_run_path() {
+  // Build tree: testbench/orgsim and isa/orgsim-run; install: side by side.
+  const std::string dir = self_dir();
+  for (const std::string& candidate : {dir + "/orgsim-run", dir + "/../isa/orgsim-run"}) {
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "orgsim-run";
+}
+
+int run_child(const std::vector<std::string>& args, std::string* out) {
+  int fds[2] = {-1, -1};
+  if (out && pipe(fds) != 0) {
+    std::perror("orgsim: pipe");
+    return 125;
+  }
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    std::perror("orgsim: fork");
+    return 125;
+  }
+  if (pid == 0) {
+    if (out) {
+      close(fds[0]);
+      dup2(fds[1], 1);
+      close(fds[1]);
+    }
+    execvp(argv[0], argv.data());
+    std::fprintf(stderr, "orgsim: cannot run %s: %s\n", argv[0], std::strerror(errno));
+    _exit(127);
+  }
+  if (out) {
+    close(fds[1]);
+    char buf[4096];
+    for (;;) {
+      const ssize_t n = read(fds[0], buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      out->append(buf, size_t(n));
+    }
+    close(fds[0]);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return 125;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + WTERMSIG(status);
+}
+
+std::string with_commas(uint64_t v) {
+  std::string d = std::to_string(v), r;
+  for (size_t k = 0; k < d.size(); ++k) {
+    if (k && (d.size() - k) % 3 == 0) r += ',';
+    r += d[k];
+  }
+  return r;
+}
+
+}  // namespace orgsim::cli
