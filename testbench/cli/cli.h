@@ -10,7 +10,8 @@ namespace orgsim::cli {
 
 // The directory of this executable.
 std::string self_dir();
-// orgsim-run beside this binary (install) or in the build tree, else from PATH.
+// $ORGSIM_RUN if set, else orgsim-run beside this binary (install) or in the
+// build tree, else from PATH.
 std::string orgsim_run_path();
 // Runs args and returns its exit status (128 + signal when killed, 125 when
 // it cannot be started). With `out`, the child's stdout is collected there;

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ std::string self_dir() {
 }
 
 std::string orgsim_run_path() {
+  // ORGSIM_RUN overrides (tests use it to put a doctored simulator in between).
+  if (const char* env = std::getenv("ORGSIM_RUN"); env && *env) return env;
   // Build tree: testbench/orgsim and isa/orgsim-run; install: side by side.
   const std::string dir = self_dir();
   for (const std::string& candidate : {dir + "/orgsim-run", dir + "/../isa/orgsim-run"}) {

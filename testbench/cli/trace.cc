@@ -1,10 +1,13 @@
 // orgsim trace record|check: per-stage baselines of the SURF ladder
-// (firmware/apps/surf_ladder, traces/README.md).
+// (firmware/apps/surf_ladder) and of the vision benchmark
+// (firmware/apps/vision_bench), traces/README.md.
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cinttypes>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -22,35 +25,51 @@ namespace {
 
 constexpr const char* kTraceUsage =
     "usage: orgsim trace record --step N [--out FILE] [--bfin-dir DIR]\n"
-    "       orgsim trace check BASELINE [--tolerance PCT] [--bfin-dir DIR]\n"
+    "       orgsim trace record --bench vision [--kernels LIST] [--sizes LIST]\n"
+    "                           [--placement LIST] [--hs-iterations N]\n"
+    "                           [--out FILE] [--bfin-dir DIR]\n"
+    "       orgsim trace check BASELINE [--tolerance PCT] [--strict] [--bfin-dir DIR]\n"
     "                          [--save FILE] [--against TRACE]\n"
     "\n"
-    "Per-frame, per-stage baselines of the SURF recogniser on the simulated\n"
-    "BF537, one per step of the optimisation ladder (traces/README.md).\n"
+    "Per-stage baselines of the SURF recogniser on the simulated BF537, one per\n"
+    "step of the optimisation ladder, and of the vision benchmark, one stage\n"
+    "per kernel, frame size and placement (traces/README.md).\n"
     "\n"
-    "record runs firmware/surf_ladder/surf_ladder_stepN.elf on orgsim-run\n"
+    "record runs firmware/surf_ladder/surf_ladder_stepN.elf (--step) or\n"
+    "firmware/vision_bench.elf (--bench vision; lists as for `orgsim bench\n"
+    "vision`, default: all kernels, 160x120, sdram,l1) on orgsim-run\n"
     "(--environment operating --caches all) twice, side by side: with the cycle\n"
     "model (cycles per stage, the run's totals) and without it (CYCLES then\n"
     "counts one per bundle: bundles per stage). Writes the trace to FILE\n"
-    "(default: standard output).\n"
+    "(default: standard output). The `expect` lines of an existing FILE (the\n"
+    "expected recognition results) are kept, and the recording must meet them.\n"
     "\n"
     "check records the baseline's program again with the same settings (or\n"
     "reads --against TRACE instead) and prints, per stage, the baseline count,\n"
-    "the new count and their ratio, for cycles and for bundles, then every\n"
-    "output digest that changed.\n"
+    "the new count and their ratio, for cycles and for bundles (and the run's\n"
+    "instructions), then every output digest that changed and every `expect`\n"
+    "line of the baseline the new run does not meet.\n"
     "\n"
     "options:\n"
     "  --bfin-dir DIR    the cross build (default: this build's bfin/)\n"
-    "  --tolerance PCT   a stage more than PCT percent slower (cycles or\n"
-    "                    bundles) is a regression; more than PCT percent faster\n"
-    "                    is reported as faster (default: 2)\n"
+    "  --tolerance PCT   a stage more than PCT percent slower (cycles, bundles\n"
+    "                    or the run's instructions) is a regression; more than\n"
+    "                    PCT percent faster is reported as faster (default: 2)\n"
+    "  --strict          check: a stage faster beyond the tolerance fails too\n"
+    "                    (the baseline should be re-recorded)\n"
     "  --save FILE       check: also write the new trace to FILE\n"
     "  --against TRACE   check: compare with TRACE instead of rerunning\n"
     "\n"
-    "Exit status: 0; 1 record: the program failed; check: a stage slower beyond\n"
-    "the tolerance, an output digest or a setting changed, a stage missing, or\n"
-    "the program failed; 125 bad command line; 126 program or baseline not\n"
-    "found.\n";
+    "Exit status: 0; 1 record: the program failed, printed no statistic it\n"
+    "should, a kernel returned an error or an expectation was not met; check:\n"
+    "a stage slower beyond the tolerance (or, with --strict, faster), a stage\n"
+    "missing or new, an output digest or a setting changed, an expectation not\n"
+    "met, or the program failed; 125 bad command line; 126 program or baseline\n"
+    "not found.\n";
+
+constexpr const char* kVisionBenchProgram = "firmware/vision_bench.elf";
+// The settings of a vision-bench trace that are passed on to the firmware.
+constexpr const char* kVisionBenchArgs[] = {"kernels", "sizes", "placements", "hs_iterations"};
 
 constexpr const char* kTraceSimulator = "orgsim-run --environment operating --caches all";
 
@@ -60,10 +79,14 @@ struct TraceStage {
 };
 
 struct Trace {
-  std::vector<std::pair<std::string, std::string>> settings, digests, info;
+  // expects: the expected results (traces/README.md, "expect"), part of a
+  // baseline, not of a measurement: kept when a baseline is re-recorded.
+  std::vector<std::pair<std::string, std::string>> settings, digests, info, expects;
   std::vector<TraceStage> stages;
   std::string error;
 };
+
+using Pairs = std::vector<std::pair<std::string, std::string>>;
 
 const std::string* trace_find(const std::vector<std::pair<std::string, std::string>>& v,
                               const std::string& key) {
@@ -145,16 +168,63 @@ int trace_wait(TraceChild* c, std::string* out, std::string* err) {
   return 128 + WTERMSIG(status);
 }
 
-// The value after `name` in orgsim-run's --stats ("  cycles           123").
-uint64_t trace_stats_value(const std::string& err, const char* name) {
+// The value after `name` in orgsim-run's --stats ("  cycles           123");
+// false when the statistics have no such line.
+bool trace_stats_value(const std::string& err, const char* name, uint64_t* value) {
   std::istringstream in(err);
   for (std::string line; std::getline(in, line);) {
     std::istringstream ls(line);
     std::string key;
     uint64_t v = 0;
-    if (ls >> key && key == name && ls >> v) return v;
+    if (ls >> key && key == name && ls >> v) {
+      *value = v;
+      return true;
+    }
   }
-  return 0;
+  return false;
+}
+
+// Reads vision_bench's lines (firmware/apps/vision_bench/vision_bench.c):
+// "vb KERNEL WxH PLACEMENT cycles N rc RC l1 BYTES ext BYTES out DIGEST" is a
+// stage KERNEL.WxH.PLACEMENT and its digest, "vb-skip KERNEL WxH PLACEMENT
+// needs N" a digest ("skipped needs N"), "vb-error ..." an error. A kernel
+// that returns an error (rc != 0) is an error too: a baseline of a failing
+// kernel is no baseline.
+void trace_parse_vision_bench(const std::string& out, Trace* t) {
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "vb") {
+      std::string kernel, size, placement, k1, k2, k3, k4, k5, digest;
+      TraceStage s;
+      long rc = 0;
+      uint64_t l1 = 0, ext = 0;
+      ls >> kernel >> size >> placement >> k1 >> s.cycles >> k2 >> rc >> k3 >> l1 >> k4 >> ext >>
+          k5 >> digest;
+      if (!ls || k1 != "cycles" || k2 != "rc" || k3 != "l1" || k4 != "ext" || k5 != "out") {
+        if (t->error.empty()) t->error = "unreadable line from the program: " + line;
+        continue;
+      }
+      s.key = kernel + "." + size + "." + placement;
+      if (rc != 0 && t->error.empty()) {
+        t->error = "kernel " + s.key + " returned status " + std::to_string(rc);
+      }
+      t->stages.push_back(s);
+      t->digests.emplace_back(s.key, "out " + digest + " rc " + std::to_string(rc) + " l1 " +
+                                         std::to_string(l1) + " ext " + std::to_string(ext));
+    } else if (tag == "vb-skip") {
+      std::string kernel, size, placement, needs;
+      uint64_t bytes = 0;
+      ls >> kernel >> size >> placement >> needs >> bytes;
+      t->digests.emplace_back(kernel + "." + size + "." + placement,
+                              "skipped needs " + std::to_string(bytes));
+    } else if (tag == "vb-error") {
+      if (t->error.empty()) t->error = "the program reports an error: " + line;
+    }
+  }
+  if (t->error.empty() && t->stages.empty()) t->error = "the program printed no measurement";
 }
 
 // Reads surf_ladder's "sl ..." lines (firmware/apps/surf_ladder/surf_ladder.c).
@@ -255,8 +325,11 @@ bool trace_program_id(const std::string& image, uint32_t* id, uint64_t* bytes) {
   return true;
 }
 
-// Records the trace of bfin_dir/program.
-bool trace_record(const std::string& bfin_dir, const std::string& program, Trace* t) {
+// Records the trace of bfin_dir/program; `bench` are the vision benchmark's
+// settings (kVisionBenchArgs) when program is kVisionBenchProgram.
+bool trace_record(const std::string& bfin_dir, const std::string& program, const Pairs& bench,
+                  Trace* t) {
+  const bool vision = program == kVisionBenchProgram;
   const std::string elf = bfin_dir + "/" + program;
   std::string image;
   if (!trace_read_file(elf, &image)) {
@@ -277,6 +350,17 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, Trace
   std::vector<std::string> timed = base, counted = base;
   timed.insert(timed.end(), {"--timing", "on", elf});
   counted.insert(counted.end(), {"--timing", "off", elf});
+  if (vision) {
+    for (const char* key : kVisionBenchArgs) {
+      const std::string* v = trace_find(bench, key);
+      if (!v) {
+        t->error = std::string("no ") + key + " setting for the vision benchmark";
+        return false;
+      }
+      timed.push_back(std::string(key) + "=" + *v);
+      counted.push_back(std::string(key) + "=" + *v);
+    }
+  }
   TraceChild a, b;
   if (!trace_spawn(timed, &a) || !trace_spawn(counted, &b)) {
     t->error = "cannot start orgsim-run";
@@ -290,8 +374,13 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, Trace
     return false;
   }
   Trace off;
-  trace_parse_guest(out_a, t);
-  trace_parse_guest(out_b, &off);
+  if (vision) {
+    trace_parse_vision_bench(out_a, t);
+    trace_parse_vision_bench(out_b, &off);
+  } else {
+    trace_parse_guest(out_a, t);
+    trace_parse_guest(out_b, &off);
+  }
   if (!t->error.empty() || !off.error.empty()) {
     if (t->error.empty()) t->error = off.error;
     return false;
@@ -300,11 +389,22 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, Trace
     t->error = "the outputs with and without the cycle model differ";
     return false;
   }
-  for (size_t k = 0; k < t->stages.size(); ++k) t->stages[k].bundles = off.stages[k].cycles;
+  for (size_t k = 0; k < t->stages.size(); ++k) {
+    if (off.stages[k].key != t->stages[k].key) {
+      t->error = "the stages with and without the cycle model differ";
+      return false;
+    }
+    t->stages[k].bundles = off.stages[k].cycles;
+  }
   TraceStage run{"run"};
-  run.cycles = trace_stats_value(err_a, "cycles");
-  run.bundles = trace_stats_value(err_a, "bundles");
-  run.insns = trace_stats_value(err_a, "instructions");
+  for (const auto& [name, value] : {std::pair<const char*, uint64_t*>{"cycles", &run.cycles},
+                                    {"bundles", &run.bundles},
+                                    {"instructions", &run.insns}}) {
+    if (!trace_stats_value(err_a, name, value)) {
+      t->error = std::string("orgsim-run --stats printed no '") + name + "' line";
+      return false;
+    }
+  }
   t->stages.push_back(run);
   std::vector<std::pair<std::string, std::string>> settings{
       {"program", program},
@@ -312,18 +412,29 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, Trace
       {"program_bytes", std::to_string(load_bytes)},
       {"simulator", std::string(kTraceSimulator) + " --cpu-mhz 500 --stats, --timing on and off"},
       {"cpu_mhz", "500"}};
+  if (vision) {
+    settings.emplace_back("bench", "vision");
+    for (const char* key : kVisionBenchArgs) settings.emplace_back(key, *trace_find(bench, key));
+  }
   settings.insert(settings.end(), t->settings.begin(), t->settings.end());
   t->settings = settings;
   return true;
 }
 
 std::string trace_text(const Trace& t) {
+  const std::string* bench = trace_find(t.settings, "bench");
   std::string s =
-      "# orgsim trace: SURF recogniser on the simulated BF537, per frame and stage\n"
-      "# (format: traces/README.md). stage KEY cycles N bundles N ms T: the stage's\n"
-      "# CYCLES count with the cycle model, its count without it (one per bundle),\n"
-      "# and cycles as ms at cpu_mhz. run: orgsim-run --stats totals of the run.\n"
-      "orgsim-trace 1\n";
+      bench && *bench == "vision"
+          ? "# orgsim trace: vision kernels on the simulated BF537 (orgsim bench vision),\n"
+            "# per kernel, frame size and placement (format: traces/README.md).\n"
+            "# stage KERNEL.SIZE.PLACEMENT cycles N bundles N ms T: one frame's CYCLES\n"
+            "# count with the cycle model, its count without it (one per bundle), and\n"
+            "# cycles as ms at cpu_mhz. run: orgsim-run --stats totals of the run.\n"
+          : "# orgsim trace: SURF recogniser on the simulated BF537, per frame and stage\n"
+            "# (format: traces/README.md). stage KEY cycles N bundles N ms T: the stage's\n"
+            "# CYCLES count with the cycle model, its count without it (one per bundle),\n"
+            "# and cycles as ms at cpu_mhz. run: orgsim-run --stats totals of the run.\n";
+  s += "orgsim-trace 1\n";
   for (const auto& kv : t.settings) s += "setting " + kv.first + " " + kv.second + "\n";
   const std::string* mhz_text = trace_find(t.settings, "cpu_mhz");
   const double mhz = mhz_text ? std::strtod(mhz_text->c_str(), nullptr) : 500.0;
@@ -341,7 +452,89 @@ std::string trace_text(const Trace& t) {
   }
   for (const auto& kv : t.digests) s += "digest " + kv.first + " " + kv.second + "\n";
   for (const auto& kv : t.info) s += "info " + kv.first + " " + kv.second + "\n";
+  for (const auto& kv : t.expects) s += "expect " + kv.first + " " + kv.second + "\n";
   return s;
+}
+
+// The value of `field` in a digest ("keypoints 193 ... id 1 ... corners a b
+// c ..."): the `count` numbers after it; false if absent or not numbers.
+bool digest_field(const std::string& digest, const std::string& field, size_t count,
+                  std::vector<double>* values) {
+  std::istringstream in(digest);
+  for (std::string w; in >> w;) {
+    if (w != field) continue;
+    values->clear();
+    for (size_t k = 0; k < count; ++k) {
+      double v;
+      if (!(in >> v)) return false;
+      values->push_back(v);
+    }
+    return true;
+  }
+  return false;
+}
+
+// Checks one `expect KEY SPEC` line against trace t; "" when met, else why not.
+// SPEC: `id N` (the digest KEY's recognised object must be N), optionally
+// followed by `corners X0 Y0 X1 Y1 X2 Y2 X3 Y3 within R` (each of the digest's
+// projected corners, Q16 pixels, within R pixels of the expected one).
+std::string trace_check_expect(const Trace& t, const std::string& key, const std::string& spec) {
+  std::istringstream in(spec);
+  std::string w;
+  long want_id = -1;
+  std::vector<double> want_corners;
+  double within = -1;
+  while (in >> w) {
+    if (w == "id") {
+      if (!(in >> want_id)) return "unreadable expectation";
+    } else if (w == "corners") {
+      for (int k = 0; k < 8; ++k) {
+        double v;
+        if (!(in >> v)) return "unreadable expectation";
+        want_corners.push_back(v);
+      }
+    } else if (w == "within") {
+      if (!(in >> within) || within < 0) return "unreadable expectation";
+    } else {
+      return "unknown expectation '" + w + "'";
+    }
+  }
+  if (want_id < 0 || (!want_corners.empty() && within < 0)) return "unreadable expectation";
+  const std::string* digest = trace_find(t.digests, key);
+  if (!digest) return "no digest " + key;
+  std::vector<double> id, corners;
+  if (!digest_field(*digest, "id", 1, &id)) return "digest " + key + " has no id";
+  if (long(id[0]) != want_id) {
+    return "recognised object " + std::to_string(long(id[0])) + ", expected " +
+           std::to_string(want_id);
+  }
+  if (want_corners.empty()) return "";
+  if (!digest_field(*digest, "corners", 8, &corners)) return "digest " + key + " has no corners";
+  std::string why;
+  for (int k = 0; k < 4; ++k) {
+    const double dx = corners[2 * k] / 65536.0 - want_corners[2 * k],
+                 dy = corners[2 * k + 1] / 65536.0 - want_corners[2 * k + 1];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    if (d > within) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%scorner %d at %.2f %.2f, %.2f px from %g %g (within %g)",
+                    why.empty() ? "" : "; ", k, corners[2 * k] / 65536.0,
+                    corners[2 * k + 1] / 65536.0, d, want_corners[2 * k], want_corners[2 * k + 1],
+                    within);
+      why += buf;
+    }
+  }
+  return why;
+}
+
+// Every expectation of `expects` that t does not meet, one line each.
+std::vector<std::string> trace_unmet(const Trace& t, const Pairs& expects) {
+  std::vector<std::string> out;
+  for (const auto& kv : expects) {
+    const std::string why = trace_check_expect(t, kv.first, kv.second);
+    if (!why.empty()) out.push_back(kv.first + " (" + kv.second + "): " + why);
+  }
+  return out;
 }
 
 bool trace_load(const std::string& path, Trace* t) {
@@ -378,6 +571,8 @@ bool trace_load(const std::string& path, Trace* t) {
       t->digests.emplace_back(key, rest);
     } else if (tag == "info") {
       t->info.emplace_back(key, rest);
+    } else if (tag == "expect") {
+      t->expects.emplace_back(key, rest);
     } else if (tag == "stage" || tag == "run") {
       TraceStage st;
       st.key = tag == "run" ? "run" : key;
@@ -385,6 +580,7 @@ bool trace_load(const std::string& path, Trace* t) {
       std::string name;
       uint64_t v = 0;
       bool ok = true;
+      int have = 0;  // bit 0 cycles, 1 bundles, 2 insns: every count must be there
       while (rs >> name) {
         if (name == "ms") {
           double ms;
@@ -394,14 +590,18 @@ bool trace_load(const std::string& path, Trace* t) {
         ok = ok && bool(rs >> v);
         if (name == "cycles") {
           st.cycles = v;
+          have |= 1;
         } else if (name == "bundles") {
           st.bundles = v;
+          have |= 2;
         } else if (name == "insns") {
           st.insns = v;
+          have |= 4;
         } else {
           ok = false;
         }
       }
+      if (have != (tag == "run" ? 7 : 3)) ok = false;
       if (!ok) {
         t->error = path + ":" + std::to_string(lineno) + ": unreadable line";
         return false;
@@ -430,8 +630,26 @@ bool trace_write(const std::string& path, const std::string& text) {
   return std::fclose(f) == 0 && ok;
 }
 
+// A comma-separated list of [a-z0-9_x] items (as `orgsim bench vision`).
+bool trace_valid_list(const std::string& s) {
+  if (s.empty() || s.front() == ',' || s.back() == ',') return false;
+  for (const char c : s) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == ',')) return false;
+  }
+  return true;
+}
+
 int cmd_trace_record(int argc, char** argv) {
-  std::string bfin_dir = ORGSIM_DEFAULT_BFIN_DIR, out;
+  std::string bfin_dir = ORGSIM_DEFAULT_BFIN_DIR, out, bench_name;
+  Pairs bench{{"kernels", "all"},
+              {"sizes", "160x120"},
+              {"placements", "sdram,l1"},
+              {"hs_iterations", "10"}};
+  auto set_bench = [&](const char* key, const std::string& v) {
+    for (auto& kv : bench) {
+      if (kv.first == key) kv.second = v;
+    }
+  };
   long step = 0;
   for (int k = 0; k < argc; ++k) {
     const std::string a = argv[k];
@@ -447,6 +665,26 @@ int cmd_trace_record(int argc, char** argv) {
         std::fprintf(stderr, "orgsim trace record: bad --step '%s'\n", v.c_str());
         return 125;
       }
+    } else if (a == "--bench") {
+      if (v != "vision") {
+        std::fprintf(stderr, "orgsim trace record: unknown benchmark '%s' (vision)\n", v.c_str());
+        return 125;
+      }
+      bench_name = v;
+    } else if (a == "--kernels" || a == "--sizes" || a == "--placement") {
+      if (!trace_valid_list(v)) {
+        std::fprintf(stderr, "orgsim trace record: bad list '%s'\n", v.c_str());
+        return 125;
+      }
+      set_bench(a == "--kernels" ? "kernels" : a == "--sizes" ? "sizes" : "placements", v);
+    } else if (a == "--hs-iterations") {
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (!end || *end || n < 0 || n > 100000) {
+        std::fprintf(stderr, "orgsim trace record: bad --hs-iterations '%s'\n", v.c_str());
+        return 125;
+      }
+      set_bench("hs_iterations", std::to_string(n));
     } else if (a == "--out") {
       out = v;
     } else if (a == "--bfin-dir") {
@@ -456,20 +694,38 @@ int cmd_trace_record(int argc, char** argv) {
       return 125;
     }
   }
-  if (!step) {
-    std::fprintf(stderr, "orgsim trace record: --step N is required\n");
+  if (!step == bench_name.empty()) {
+    std::fprintf(stderr, "orgsim trace record: one of --step N and --bench vision is required\n");
     return 125;
   }
   const std::string program =
-      "firmware/surf_ladder/surf_ladder_step" + std::to_string(step) + ".elf";
+      step ? "firmware/surf_ladder/surf_ladder_step" + std::to_string(step) + ".elf"
+           : kVisionBenchProgram;
   if (access((bfin_dir + "/" + program).c_str(), R_OK) != 0) {
     std::fprintf(stderr, "orgsim trace record: %s/%s not found (build the bfin target first)\n",
                  bfin_dir.c_str(), program.c_str());
     return 126;
   }
+  // The expected results of the baseline being replaced are kept.
+  Trace old;
+  if (!out.empty() && out != "-" && access(out.c_str(), F_OK) == 0 && !trace_load(out, &old)) {
+    std::fprintf(stderr, "orgsim trace record: %s exists and is not a trace: %s\n", out.c_str(),
+                 old.error.c_str());
+    return 1;
+  }
   Trace t;
-  if (!trace_record(bfin_dir, program, &t)) {
+  if (!trace_record(bfin_dir, program, bench, &t)) {
     std::fprintf(stderr, "orgsim trace record: %s\n", t.error.c_str());
+    return 1;
+  }
+  t.expects = old.expects;
+  const std::vector<std::string> unmet = trace_unmet(t, t.expects);
+  if (!unmet.empty()) {
+    for (const std::string& u : unmet) std::fprintf(stderr, "orgsim trace record: %s\n", u.c_str());
+    std::fprintf(stderr,
+                 "orgsim trace record: the recording does not meet the expectations of %s; "
+                 "not written (edit its expect lines if the change is intended)\n",
+                 out.c_str());
     return 1;
   }
   if (!trace_write(out, trace_text(t))) {
@@ -493,6 +749,7 @@ std::string trace_column(uint64_t before, uint64_t after, double tol, int* verdi
 int cmd_trace_check(int argc, char** argv) {
   std::string bfin_dir = ORGSIM_DEFAULT_BFIN_DIR, baseline_path, save, against;
   double tolerance = 2.0;
+  bool strict = false;
   for (int k = 0; k < argc; ++k) {
     const std::string a = argv[k];
     if (a.rfind("--", 0) != 0) {
@@ -501,6 +758,10 @@ int cmd_trace_check(int argc, char** argv) {
         return 125;
       }
       baseline_path = a;
+      continue;
+    }
+    if (a == "--strict") {
+      strict = true;
       continue;
     }
     if (k + 1 >= argc) {
@@ -551,39 +812,55 @@ int cmd_trace_check(int argc, char** argv) {
                    bfin_dir.c_str(), program->c_str());
       return 126;
     }
-    if (!trace_record(bfin_dir, *program, &now)) {
+    if (!trace_record(bfin_dir, *program, base.settings, &now)) {
       std::fprintf(stderr, "orgsim trace check: %s\n", now.error.c_str());
       return 1;
     }
   }
-  if (!save.empty() && !trace_write(save, trace_text(now))) {
+  // What is saved is the new measurement with the baseline's expectations
+  // (they are not measured), so that an unchanged run saves the baseline.
+  Trace saved = now;
+  saved.expects = base.expects;
+  if (!save.empty() && !trace_write(save, trace_text(saved))) {
     std::fprintf(stderr, "orgsim trace check: cannot write %s\n", save.c_str());
     return 1;
   }
 
   const double tol = tolerance / 100.0;
-  int regressions = 0, faster = 0, changed = 0;
-  std::printf("orgsim trace check %s (tolerance %g %%)\n\n", baseline_path.c_str(), tolerance);
-  std::printf("%-20s %15s %15s %7s %15s %15s %7s  %s\n", "stage", "cycles before", "after", "ratio",
-              "bundles before", "after", "ratio", "verdict");
+  int regressions = 0, faster = 0, changed = 0, missing = 0, appeared = 0;
+  std::printf("orgsim trace check %s (tolerance %g %%%s)\n\n", baseline_path.c_str(), tolerance,
+              strict ? ", strict" : "");
+  int w = 20;  // the stage column
+  for (const TraceStage& st : base.stages) w = std::max(w, int(st.key.size()));
+  for (const TraceStage& st : now.stages) w = std::max(w, int(st.key.size()));
+  std::printf("%-*s %15s %15s %7s %15s %15s %7s  %s\n", w, "stage", "cycles before", "after",
+              "ratio", "bundles before", "after", "ratio", "verdict");
+  static const char* const kVerdict[3] = {"ok", "faster", "SLOWER"};
   for (const TraceStage& b : base.stages) {
     TraceStage* n = trace_stage(&now, b.key);
     if (!n) {
-      std::printf("%-20s missing in the new trace\n", b.key.c_str());
-      ++regressions;
+      std::printf("%-*s MISSING in the new trace\n", w, b.key.c_str());
+      ++missing;
       continue;
     }
-    static const char* const kVerdict[3] = {"ok", "faster", "SLOWER"};
     int verdict = 0;
     const std::string c = trace_column(b.cycles, n->cycles, tol, &verdict);
     const std::string u = trace_column(b.bundles, n->bundles, tol, &verdict);
-    std::printf("%-20s %s %s  %s\n", b.key.c_str(), c.c_str(), u.c_str(), kVerdict[verdict]);
+    std::printf("%-*s %s %s  %s\n", w, b.key.c_str(), c.c_str(), u.c_str(), kVerdict[verdict]);
     if (verdict == 2) ++regressions;
     if (verdict == 1) ++faster;
+    if (b.key == "run") {  // the run's instruction count: the work done, cycle model aside
+      int iv = 0;
+      const std::string i = trace_column(b.insns, n->insns, tol, &iv);
+      std::printf("%-*s %s %31s  %s\n", w, "run instructions", i.c_str(), "", kVerdict[iv]);
+      if (iv == 2) ++regressions;
+      if (iv == 1) ++faster;
+    }
   }
   for (const TraceStage& n : now.stages) {
     if (!trace_stage(&base, n.key)) {
-      std::printf("%-20s new stage (not in the baseline)\n", n.key.c_str());
+      std::printf("%-*s NEW stage (not in the baseline)\n", w, n.key.c_str());
+      ++appeared;
     }
   }
   std::printf("\n");
@@ -613,6 +890,12 @@ int cmd_trace_check(int argc, char** argv) {
       if (!build) ++changed;
     }
   }
+  for (const auto& kv : now.settings) {
+    if (!trace_find(base.settings, kv.first)) {
+      std::printf("setting changed: %s is new: %s\n", kv.first.c_str(), kv.second.c_str());
+      ++changed;
+    }
+  }
   for (const auto& kv : base.info) {
     const std::string* v = trace_find(now.info, kv.first);
     if (!v || *v != kv.second) {
@@ -620,10 +903,23 @@ int cmd_trace_check(int argc, char** argv) {
                   v ? v->c_str() : "(missing)");
     }
   }
-  std::printf("\n%d stage(s) slower, %d faster beyond %g %%; %d output/setting change(s): %s\n",
-              regressions, faster, tolerance, changed,
-              regressions || changed ? "REGRESSION" : "ok");
-  return regressions || changed ? 1 : 0;
+  // The expected results, independent of what was recorded before.
+  const std::vector<std::string> unmet = trace_unmet(now, base.expects);
+  for (const std::string& u : unmet) std::printf("expectation not met: %s\n", u.c_str());
+  if (!base.expects.empty() && unmet.empty()) {
+    std::printf("expectations met: %zu\n", base.expects.size());
+  }
+  const bool fail =
+      regressions || missing || appeared || changed || !unmet.empty() || (strict && faster);
+  std::printf(
+      "\n%d stage(s) slower, %d faster beyond %g %%; %d missing, %d new; %d output/setting "
+      "change(s); %zu expectation(s) not met: %s\n",
+      regressions, faster, tolerance, missing, appeared, changed, unmet.size(),
+      !fail ? "ok"
+      : regressions || missing || appeared || changed || !unmet.empty()
+          ? "REGRESSION"
+          : "FASTER than the baseline (--strict: re-record it)");
+  return fail ? 1 : 0;
 }
 
 }  // namespace
