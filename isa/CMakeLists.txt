@@ -17,6 +17,7 @@ add_library(orgsim_isa STATIC
   src/ext_memory.cc
   src/timing_rules.cc
   src/timing.cc
+  src/report.cc
 )
 target_include_directories(orgsim_isa PUBLIC include)
 target_compile_options(orgsim_isa PRIVATE -O2)

@@ -7,6 +7,20 @@ add_library(orgsim_systemc INTERFACE)
 target_link_libraries(orgsim_systemc INTERFACE PkgConfig::SYSTEMC Threads::Threads)
 target_compile_definitions(orgsim_systemc INTERFACE SC_CPLUSPLUS=201703L)
 
-add_library(orgsim_models STATIC memory/ram.cc)
-target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(orgsim_models STATIC
+  memory/ram.cc
+  common/register_bank.cc
+  common/properties.cc
+  common/peripheral.cc
+  common/clocks.cc
+  common/log.cc
+  bus/router.cc
+  core/core.cc
+  sic/sic.cc
+  pll/pll.cc
+  ebiu/ebiu.cc
+  ctl/sim_control.cc
+  module/bf537_module.cc
+)
+target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)

@@ -658,7 +658,7 @@ void Cpu::return_from_event(unsigned kind) {
 
 void Cpu::idle() {
   if (!operating()) return;  // no events to wait for
-  if (timer_running_) {
+  if (timer_running_ && idle_warp_) {
     idle_cycles_ = uint32_t(std::min<uint64_t>(timer_left_, 0xFFFFFFFF));  // warp to expiry
     return;
   }
@@ -1102,13 +1102,24 @@ StopReason Cpu::step() {
   return StopReason::None;
 }
 
-StopReason Cpu::run(uint64_t max_bundles) {
+StopReason Cpu::run(uint64_t max_bundles) { return run_until(UINT64_MAX, max_bundles); }
+
+StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
+  cycle_limit_ = cycle_limit;
   uint64_t n = 0;
+  StopReason result = StopReason::InsnLimit;
   while (n < max_bundles) {
+    if (stats_.cycles >= cycle_limit_) {
+      result = StopReason::CycleLimit;
+      break;
+    }
     if (needs_slow_step()) {
       const StopReason r = step();
       ++n;
-      if (r != StopReason::None) return r;
+      if (r != StopReason::None) {
+        result = r;
+        break;
+      }
       continue;
     }
     // The fast path: events, idle and single step need step(); the try
@@ -1121,15 +1132,37 @@ StopReason Cpu::run(uint64_t max_bundles) {
     } catch (const CpuTrap& trap) {
       ++n;
       const StopReason r = trap_taken(trap, bundle_pc_);
-      if (r != StopReason::None) return r;
+      if (r != StopReason::None) {
+        result = r;
+        break;
+      }
     } catch (const CpuStop& stop) {
       ++n;
       pending_count_ = 0;
       exit_code_ = stop.exit_code;
-      return stop.reason;
+      result = stop.reason;
+      break;
     }
   }
-  return StopReason::InsnLimit;
+  cycle_limit_ = UINT64_MAX;
+  return result;
+}
+
+void Cpu::advance_idle(uint64_t cycles) {
+  if (!cycles) return;
+  stats_.cycles += cycles;
+  if (s.syscfg & SYSCFG_CCEN) s.cycles += cycles;
+  if (timing_on_) timing_.charge(Stall::Idle, cycles);
+  if (timer_running_) tick_timer(cycles);
+}
+
+bool Cpu::would_take(unsigned ivg) const {
+  ivg &= 15;
+  if (!operating() || !(imask & (1u << ivg))) return false;
+  if (ipend & IPEND_IRPTEN) return false;
+  int curr = lowest_level(ipend);
+  if (curr < 0) curr = kUser;
+  return int(ivg) < curr || (int(ivg) == curr && (s.syscfg & SYSCFG_SNEN));
 }
 
 }  // namespace orgsim::isa

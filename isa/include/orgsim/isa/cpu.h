@@ -39,6 +39,7 @@ enum class StopReason : uint8_t {
   Breakpoint,   // EMUEXCPT / debugger breakpoint
   Idle,         // IDLE with nothing that can wake the core
   HostRequest,  // request_stop() from the platform
+  CycleLimit,   // run_until()'s cycle limit reached (end of a time quantum)
   Killed,       // the program sent itself a signal; exit_code() is its number
 };
 
@@ -102,6 +103,10 @@ class Cpu {
 
   // Executes until a stop or until `max_bundles` bundles have issued.
   StopReason run(uint64_t max_bundles);
+  // Executes until a stop, or until stats().cycles reaches cycle_limit (a
+  // platform's time quantum; the bundle that crosses it completes), or until
+  // `max_bundles` bundles have issued.
+  StopReason run_until(uint64_t cycle_limit, uint64_t max_bundles = UINT64_MAX);
   // Executes exactly one bundle (or takes one pending event).
   StopReason step();
   int exit_code() const { return exit_code_; }
@@ -115,12 +120,38 @@ class Cpu {
   // Latches a system interrupt (IVG7..IVG15) as the SIC would.
   void raise_interrupt(unsigned ivg);
   void clear_interrupt(unsigned ivg);
+  // A hardware error (IVHW) with HWERRCAUSE `cause`, as a bus error or a
+  // system MMR error of the platform raises it.
+  void signal_hardware_error(unsigned cause) { hardware_error(cause); }
+  static constexpr unsigned kHwErrSystemMmr = 0x02;  // HWERRCAUSE: system MMR error
+  static constexpr unsigned kHwErrExternalAddr = 0x03;
   // Current event level: the highest-priority active event in IPEND, or -1
   // in user mode (IVG_EMU and the global-disable bit do not count).
   int current_ivg() const;
   bool is_supervisor() const { return s.supervisor; }
   // Advances the core timer by `cycles` core clocks (operating environment).
   void tick_timer(uint64_t cycles);
+
+  // --- waiting in IDLE (platform) ----------------------------------------
+  // With idle warp on (the default, for a core with no platform around it)
+  // IDLE with the core timer running skips straight to its expiry. A
+  // platform turns it off: IDLE then always stops run() with Idle, and the
+  // platform waits for a wake-up, accounts the cycles with advance_idle()
+  // and resumes with wake().
+  void set_idle_warp(bool on) { idle_warp_ = on; }
+  bool is_idle() const { return s.idle; }
+  // Core clocks until the core timer next expires; UINT64_MAX when it is off.
+  uint64_t core_timer_cycles_left() const { return timer_running_ ? timer_left_ : UINT64_MAX; }
+  // Cycles spent in IDLE: CYCLES, the core timer, stats() and the cycle
+  // model's Idle stall advance by them.
+  void advance_idle(uint64_t cycles);
+  // Leaves IDLE without taking an event (a wake-up through SIC_IWR while the
+  // interrupt is masked): execution continues after the IDLE instruction.
+  void wake() { s.idle = false; }
+  // The interrupt levels the core would take now if they were latched:
+  // unmasked and of higher priority than the current level (or any when the
+  // core is idle and the level is enabled in IMASK).
+  bool would_take(unsigned ivg) const;
 
   // --- API for the semantic routines ------------------------------------
   // Register reads see the values from before the current bundle; writes
@@ -312,7 +343,8 @@ class Cpu {
   template <bool kSingleStep>
   void run_bundle();
   bool needs_slow_step() const {
-    return stop_requested_ || s.idle || ilat || (s.syscfg & SYSCFG_SSSTEP);
+    return stop_requested_ || s.idle || ilat || (s.syscfg & SYSCFG_SSSTEP) ||
+           stats_.cycles >= cycle_limit_;
   }
   StopReason trap_taken(const CpuTrap& trap, uint32_t pc);
   void account_bundle(const Bundle& b);
@@ -378,6 +410,8 @@ class Cpu {
   bool tbuf_mid_ = false;
   bool timer_running_ = false;
   uint64_t timer_left_ = 0;  // core clocks until the core timer expires
+  bool idle_warp_ = true;
+  uint64_t cycle_limit_ = UINT64_MAX;
 
  public:
   // Kernel stack pointer: SP is swapped with it on user <-> supervisor moves.

@@ -1,0 +1,328 @@
+/* ADSP-BF537 memory map and system MMR addresses: the one copy used by the
+ * ISS runner (orgsim-run), the SystemC platform (models/) and the bare-metal
+ * firmware runtime (firmware/runtime). Plain C so that bfin-elf-gcc and the
+ * host compilers read the same file.
+ *
+ * Sources (see docs/platform.md): ADSP-BF537 Blackfin Processor Hardware
+ * Reference; the register lists of U-Boot's arch/blackfin BF534_def.h and
+ * BF536_def.h (EMAC); Linux arch/blackfin mach-bf537 irq.h and dma.h for the
+ * peripheral interrupt IDs and the default DMA channel map. Names are the
+ * Hardware Reference's.
+ */
+#ifndef ORGSIM_BF537_H
+#define ORGSIM_BF537_H
+
+/* ---- memory map ------------------------------------------------------- */
+#define BF537_SDRAM_BASE 0x00000000u
+#define BF537_ASYNC_BASE 0x20000000u /* banks 0-3, 1 MB each */
+#define BF537_ASYNC_BANK_SIZE 0x00100000u
+#define BF537_BOOTROM_BASE 0xEF000000u
+#define BF537_BOOTROM_SIZE 0x00000800u
+#define BF537_L1_DATA_A 0xFF800000u /* 16 KB SRAM + 16 KB SRAM/cache */
+#define BF537_L1_DATA_B 0xFF900000u
+#define BF537_L1_DATA_SIZE 0x00008000u
+#define BF537_L1_DATA_CACHE_OFFSET 0x00004000u
+#define BF537_L1_CODE 0xFFA00000u /* A 32 KB + B 16 KB SRAM */
+#define BF537_L1_CODE_SIZE 0x0000C000u
+#define BF537_L1_CODE_CACHE 0xFFA10000u /* 16 KB SRAM/cache */
+#define BF537_L1_CODE_CACHE_SIZE 0x00004000u
+#define BF537_L1_SCRATCH 0xFFB00000u
+#define BF537_L1_SCRATCH_SIZE 0x00001000u
+#define BF537_SYSMMR_BASE 0xFFC00000u
+#define BF537_SYSMMR_END 0xFFE00000u
+#define BF537_COREMMR_BASE 0xFFE00000u
+
+/* ---- clocks and power (PLL/VR) ---------------------------------------- */
+#define PLL_CTL 0xFFC00000u
+#define PLL_DIV 0xFFC00004u
+#define VR_CTL 0xFFC00008u
+#define PLL_STAT 0xFFC0000Cu
+#define PLL_LOCKCNT 0xFFC00010u
+#define CHIPID 0xFFC00014u
+#define PLL_CTL_DF 0x0001u
+#define PLL_CTL_PLL_OFF 0x0002u
+#define PLL_CTL_STOPCK 0x0008u
+#define PLL_CTL_PDWN 0x0020u
+#define PLL_CTL_BYPASS 0x0100u
+#define PLL_CTL_MSEL_SHIFT 9
+#define PLL_CTL_MSEL_MASK 0x7E00u
+#define PLL_DIV_SSEL_MASK 0x000Fu
+#define PLL_DIV_CSEL_SHIFT 4
+#define PLL_DIV_CSEL_MASK 0x0030u
+#define PLL_STAT_PLL_LOCKED 0x0020u
+
+/* ---- system interrupt controller -------------------------------------- */
+#define SWRST 0xFFC00100u
+#define SYSCR 0xFFC00104u
+#define SIC_RVECT 0xFFC00108u
+#define SIC_IMASK 0xFFC0010Cu
+#define SIC_IAR0 0xFFC00110u
+#define SIC_IAR1 0xFFC00114u
+#define SIC_IAR2 0xFFC00118u
+#define SIC_IAR3 0xFFC0011Cu
+#define SIC_ISR 0xFFC00120u
+#define SIC_IWR 0xFFC00124u
+
+/* Peripheral interrupt IDs (bit numbers in SIC_ISR/IMASK/IWR). */
+#define IRQ_PLL_WAKEUP 0
+#define IRQ_DMA_ERROR 1
+#define IRQ_PERIPHERAL_ERROR 2
+#define IRQ_RTC 3
+#define IRQ_PPI 4 /* DMA0 */
+#define IRQ_SPORT0_RX 5
+#define IRQ_SPORT0_TX 6
+#define IRQ_SPORT1_RX 7
+#define IRQ_SPORT1_TX 8
+#define IRQ_TWI 9
+#define IRQ_SPI 10
+#define IRQ_UART0_RX 11
+#define IRQ_UART0_TX 12
+#define IRQ_UART1_RX 13
+#define IRQ_UART1_TX 14
+#define IRQ_CAN_RX 15
+#define IRQ_CAN_TX 16
+#define IRQ_MAC_RX 17 /* DMA1, shared with port H interrupt A */
+#define IRQ_MAC_TX 18 /* DMA2, shared with port H interrupt B */
+#define IRQ_TIMER0 19 /* timers 0-7: 19-26 */
+#define IRQ_PORTFG_A 27
+#define IRQ_PORTG_B 28
+#define IRQ_MDMA0 29
+#define IRQ_MDMA1 30
+#define IRQ_WATCHDOG 31 /* shared with port F interrupt B */
+
+/* ---- watchdog, RTC ---------------------------------------------------- */
+#define WDOG_CTL 0xFFC00200u
+#define WDOG_CNT 0xFFC00204u
+#define WDOG_STAT 0xFFC00208u
+#define RTC_STAT 0xFFC00300u
+#define RTC_ICTL 0xFFC00304u
+#define RTC_ISTAT 0xFFC00308u
+#define RTC_SWCNT 0xFFC0030Cu
+#define RTC_ALARM 0xFFC00310u
+#define RTC_PREN 0xFFC00314u
+
+/* ---- UARTs ------------------------------------------------------------ */
+#define UART0_BASE 0xFFC00400u
+#define UART1_BASE 0xFFC02000u
+#define UART_THR 0x00u /* also RBR, DLL */
+#define UART_RBR 0x00u
+#define UART_DLL 0x00u
+#define UART_IER 0x04u /* also DLH */
+#define UART_DLH 0x04u
+#define UART_IIR 0x08u
+#define UART_LCR 0x0Cu
+#define UART_MCR 0x10u
+#define UART_LSR 0x14u
+#define UART_MSR 0x18u
+#define UART_SCR 0x1Cu
+#define UART_GCTL 0x24u
+#define UART_LCR_DLAB 0x80u
+#define UART_LSR_DR 0x01u
+#define UART_LSR_OE 0x02u
+#define UART_LSR_PE 0x04u
+#define UART_LSR_FE 0x08u
+#define UART_LSR_BI 0x10u
+#define UART_LSR_THRE 0x20u
+#define UART_LSR_TEMT 0x40u
+#define UART_IER_ERBFI 0x01u
+#define UART_IER_ETBEI 0x02u
+#define UART_IER_ELSI 0x04u
+#define UART_GCTL_UCEN 0x01u
+
+/* ---- SPI -------------------------------------------------------------- */
+#define SPI_CTL 0xFFC00500u
+#define SPI_FLG 0xFFC00504u
+#define SPI_STAT 0xFFC00508u
+#define SPI_TDBR 0xFFC0050Cu
+#define SPI_RDBR 0xFFC00510u
+#define SPI_BAUD 0xFFC00514u
+#define SPI_SHADOW 0xFFC00518u
+
+/* ---- general-purpose timers ------------------------------------------- */
+#define TIMER0_CONFIG 0xFFC00600u /* timer n: + n * 0x10 */
+#define TIMER_STRIDE 0x10u
+#define TIMER_CONFIG 0x0u
+#define TIMER_COUNTER 0x4u
+#define TIMER_PERIOD 0x8u
+#define TIMER_WIDTH 0xCu
+#define TIMER_ENABLE 0xFFC00680u
+#define TIMER_DISABLE 0xFFC00684u
+#define TIMER_STATUS 0xFFC00688u
+#define TMODE_PWM_OUT 0x0001u
+#define TMODE_WDTH_CAP 0x0002u
+#define TMODE_EXT_CLK 0x0003u
+#define TIMER_PULSE_HI 0x0004u
+#define TIMER_PERIOD_CNT 0x0008u
+#define TIMER_IRQ_ENA 0x0010u
+#define TIMER_TIN_SEL 0x0020u
+#define TIMER_OUT_DIS 0x0040u
+#define TIMER_CLK_SEL 0x0080u
+#define TIMER_TOGGLE_HI 0x0100u
+#define TIMER_EMU_RUN 0x0200u
+
+/* ---- GPIO ports F, G, H ----------------------------------------------- */
+#define PORTFIO_BASE 0xFFC00700u
+#define PORTGIO_BASE 0xFFC01500u
+#define PORTHIO_BASE 0xFFC01700u
+#define PORTIO_DATA 0x00u
+#define PORTIO_CLEAR 0x04u
+#define PORTIO_SET 0x08u
+#define PORTIO_TOGGLE 0x0Cu
+#define PORTIO_MASKA 0x10u
+#define PORTIO_MASKA_CLEAR 0x14u
+#define PORTIO_MASKA_SET 0x18u
+#define PORTIO_MASKA_TOGGLE 0x1Cu
+#define PORTIO_MASKB 0x20u
+#define PORTIO_MASKB_CLEAR 0x24u
+#define PORTIO_MASKB_SET 0x28u
+#define PORTIO_MASKB_TOGGLE 0x2Cu
+#define PORTIO_DIR 0x30u
+#define PORTIO_POLAR 0x34u
+#define PORTIO_EDGE 0x38u
+#define PORTIO_BOTH 0x3Cu
+#define PORTIO_INEN 0x40u
+#define PORTF_FER 0xFFC03200u
+#define PORTG_FER 0xFFC03204u
+#define PORTH_FER 0xFFC03208u
+#define PORT_MUX 0xFFC0320Cu
+
+/* ---- EBIU ------------------------------------------------------------- */
+#define EBIU_AMGCTL 0xFFC00A00u
+#define EBIU_AMBCTL0 0xFFC00A04u
+#define EBIU_AMBCTL1 0xFFC00A08u
+#define EBIU_SDGCTL 0xFFC00A10u
+#define EBIU_SDBCTL 0xFFC00A14u
+#define EBIU_SDRRC 0xFFC00A18u
+#define EBIU_SDSTAT 0xFFC00A1Cu
+#define EBIU_SDSTAT_SDCI 0x0001u
+#define EBIU_SDSTAT_SDSRA 0x0002u
+#define EBIU_SDSTAT_SDPUA 0x0004u
+#define EBIU_SDSTAT_SDRS 0x0008u
+#define EBIU_SDSTAT_SDEASE 0x0010u
+#define EBIU_SDSTAT_BGSTAT 0x0020u
+
+/* ---- DMA -------------------------------------------------------------- */
+#define DMA_TC_PER 0xFFC00B0Cu
+#define DMA_TC_CNT 0xFFC00B10u
+#define DMA0_BASE 0xFFC00C00u /* peripheral channel n: + n * 0x40 */
+#define DMA_CHANNEL_STRIDE 0x40u
+#define MDMA_D0_BASE 0xFFC00F00u
+#define MDMA_S0_BASE 0xFFC00F40u
+#define MDMA_D1_BASE 0xFFC00F80u
+#define MDMA_S1_BASE 0xFFC00FC0u
+#define DMA_NEXT_DESC_PTR 0x00u
+#define DMA_START_ADDR 0x04u
+#define DMA_CONFIG 0x08u
+#define DMA_X_COUNT 0x10u
+#define DMA_X_MODIFY 0x14u
+#define DMA_Y_COUNT 0x18u
+#define DMA_Y_MODIFY 0x1Cu
+#define DMA_CURR_DESC_PTR 0x20u
+#define DMA_CURR_ADDR 0x24u
+#define DMA_IRQ_STATUS 0x28u
+#define DMA_PERIPHERAL_MAP 0x2Cu
+#define DMA_CURR_X_COUNT 0x30u
+#define DMA_CURR_Y_COUNT 0x38u
+#define DMAEN 0x0001u
+#define WNR 0x0002u
+#define WDSIZE_8 0x0000u
+#define WDSIZE_16 0x0004u
+#define WDSIZE_32 0x0008u
+#define DMA2D 0x0010u
+#define RESTART 0x0020u
+#define DI_SEL 0x0040u
+#define DI_EN 0x0080u
+#define NDSIZE_SHIFT 8
+#define FLOW_SHIFT 12
+#define FLOW_STOP 0x0000u
+#define FLOW_AUTO 0x1000u
+#define FLOW_ARRAY 0x4000u
+#define FLOW_SMALL 0x6000u
+#define FLOW_LARGE 0x7000u
+#define DMA_DONE 0x0001u
+#define DMA_ERR 0x0002u
+#define DFETCH 0x0004u
+#define DMA_RUN 0x0008u
+#define PMAP_SHIFT 12
+#define CTYPE 0x0040u
+/* Default peripheral map (DMAx_PERIPHERAL_MAP.PMAP). */
+#define DMA_PMAP_PPI 0
+#define DMA_PMAP_EMAC_RX 1
+#define DMA_PMAP_EMAC_TX 2
+#define DMA_PMAP_SPORT0_RX 3
+#define DMA_PMAP_SPORT0_TX 4
+#define DMA_PMAP_SPORT1_RX 5
+#define DMA_PMAP_SPORT1_TX 6
+#define DMA_PMAP_SPI 7
+#define DMA_PMAP_UART0_RX 8
+#define DMA_PMAP_UART0_TX 9
+#define DMA_PMAP_UART1_RX 10
+#define DMA_PMAP_UART1_TX 11
+
+/* ---- PPI -------------------------------------------------------------- */
+#define PPI_CONTROL 0xFFC01000u
+#define PPI_STATUS 0xFFC01004u
+#define PPI_COUNT 0xFFC01008u
+#define PPI_DELAY 0xFFC0100Cu
+#define PPI_FRAME 0xFFC01010u
+#define PPI_PORT_EN 0x0001u
+#define PPI_PORT_DIR 0x0002u
+#define PPI_XFR_TYPE_SHIFT 2
+#define PPI_PORT_CFG_SHIFT 4
+#define PPI_FLD_SEL 0x0040u
+#define PPI_PACK_EN 0x0080u
+#define PPI_SKIP_EN 0x0200u
+#define PPI_SKIP_EO 0x0400u
+#define PPI_DLEN_SHIFT 11
+#define PPI_POLC 0x4000u
+#define PPI_POLS 0x8000u
+
+/* ---- TWI -------------------------------------------------------------- */
+#define TWI_CLKDIV 0xFFC01400u
+#define TWI_CONTROL 0xFFC01404u
+#define TWI_SLAVE_CTL 0xFFC01408u
+#define TWI_SLAVE_STAT 0xFFC0140Cu
+#define TWI_SLAVE_ADDR 0xFFC01410u
+#define TWI_MASTER_CTL 0xFFC01414u
+#define TWI_MASTER_STAT 0xFFC01418u
+#define TWI_MASTER_ADDR 0xFFC0141Cu
+#define TWI_INT_STAT 0xFFC01420u
+#define TWI_INT_MASK 0xFFC01424u
+#define TWI_FIFO_CTL 0xFFC01428u
+#define TWI_FIFO_STAT 0xFFC0142Cu
+#define TWI_XMT_DATA8 0xFFC01480u
+#define TWI_XMT_DATA16 0xFFC01484u
+#define TWI_RCV_DATA8 0xFFC01488u
+#define TWI_RCV_DATA16 0xFFC0148Cu
+
+/* ---- EMAC ------------------------------------------------------------- */
+#define EMAC_BASE 0xFFC03000u
+#define EMAC_OPMODE 0xFFC03000u
+#define EMAC_ADDRLO 0xFFC03004u
+#define EMAC_ADDRHI 0xFFC03008u
+#define EMAC_HASHLO 0xFFC0300Cu
+#define EMAC_HASHHI 0xFFC03010u
+#define EMAC_STAADD 0xFFC03014u
+#define EMAC_STADAT 0xFFC03018u
+#define EMAC_FLC 0xFFC0301Cu
+#define EMAC_SYSCTL 0xFFC03060u
+#define EMAC_SYSTAT 0xFFC03064u
+#define EMAC_RX_STAT 0xFFC03068u
+#define EMAC_RX_STKY 0xFFC0306Cu
+#define EMAC_RX_IRQE 0xFFC03070u
+#define EMAC_TX_STAT 0xFFC03074u
+#define EMAC_TX_STKY 0xFFC03078u
+#define EMAC_TX_IRQE 0xFFC0307Cu
+#define EMAC_MMC_CTL 0xFFC03080u
+
+/* ---- orgsim's simulation-control block --------------------------------
+ * Not a BF537 peripheral: a small MMR block in a reserved part of the system
+ * MMR space through which firmware emits trace markers ("frame start", "SURF
+ * done") and may end a run, at the cost of one MMR store
+ * (docs/platform.md, "Simulation control"). */
+#define ORGSIM_CTL_BASE 0xFFC07F00u
+#define ORGSIM_CTL_MARKER 0xFFC07F00u /* write: address of a NUL-terminated name */
+#define ORGSIM_CTL_VALUE 0xFFC07F04u  /* write: value attached to the next marker */
+#define ORGSIM_CTL_EXIT 0xFFC07F08u   /* write: ends the run with this exit code */
+
+#endif /* ORGSIM_BF537_H */

@@ -1,0 +1,94 @@
+#include "orgsim/models/common/register_bank.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace orgsim::models {
+
+uint32_t Register::bus_read() const {
+  if (spec_.access == Access::WriteOnly) return 0;
+  return (on_read ? on_read() : value_) & mask();
+}
+
+void Register::bus_write(uint32_t data) {
+  data &= mask();
+  const uint32_t old = value_;
+  if (on_raw_write) {
+    on_raw_write(data);
+  } else {
+    switch (spec_.access) {
+      case Access::ReadOnly: return;
+      case Access::W1C: value_ = old & ~(data & spec_.writable); break;
+      case Access::ReadWrite:
+      case Access::WriteOnly: value_ = (old & ~spec_.writable) | (data & spec_.writable); break;
+    }
+  }
+  if (on_write) on_write(old, data);
+}
+
+void RegisterBank::add(const std::vector<RegisterSpec>& table) {
+  for (const RegisterSpec& s : table) add(s);
+}
+
+Register& RegisterBank::add(const RegisterSpec& spec) {
+  if (spec.width != 2 && spec.width != 4) {
+    throw std::invalid_argument(owner_ + ": register " + spec.name + " has width " +
+                                std::to_string(spec.width));
+  }
+  if (find(spec.offset)) {
+    throw std::invalid_argument(owner_ + ": two registers at offset " +
+                                std::to_string(spec.offset));
+  }
+  regs_.emplace_back(spec);
+  return regs_.back();
+}
+
+Register* RegisterBank::find(uint32_t offset) {
+  for (Register& r : regs_) {
+    if (r.offset() == offset) return &r;
+  }
+  return nullptr;
+}
+
+Register* RegisterBank::find(const std::string& name) {
+  for (Register& r : regs_) {
+    if (name == r.name()) return &r;
+  }
+  return nullptr;
+}
+
+Register& RegisterBank::operator[](uint32_t offset) {
+  Register* r = find(offset);
+  if (!r) throw std::out_of_range(owner_ + ": no register at offset " + std::to_string(offset));
+  return *r;
+}
+
+BusError RegisterBank::access(uint32_t offset, void* data, unsigned size, bool write) {
+  Register* r = find(offset);
+  if (!r) return BusError::NoRegister;
+  if (size != r->width()) return BusError::WrongWidth;
+  if (write) {
+    uint32_t v = 0;
+    std::memcpy(&v, data, size);
+    r->bus_write(v);
+  } else {
+    const uint32_t v = r->bus_read();
+    std::memcpy(data, &v, size);
+  }
+  return BusError::None;
+}
+
+void RegisterBank::reset() {
+  for (Register& r : regs_) r.reset();
+}
+
+const char* bus_error_name(BusError e) {
+  switch (e) {
+    case BusError::None: return "none";
+    case BusError::NoRegister: return "no register at this address";
+    case BusError::WrongWidth: return "wrong access width";
+  }
+  return "?";
+}
+
+}  // namespace orgsim::models

@@ -1,0 +1,141 @@
+// The Blackfin core as a TLM-2.0 initiator: the isa/ Cpu with temporal
+// decoupling (tlm_utils::tlm_quantumkeeper). RAM reaches the ISS as DMI host
+// pointers (L1, SDRAM, flash, boot ROM); system MMR accesses become
+// b_transport calls whose returned delay the cycle model charges; SDRAM and
+// async-memory latencies come from the EBIU's timing model, the one that
+// also times DMA. System interrupts arrive from the SIC as levels; IDLE
+// waits on an event (an interrupt, a wake-up or the core timer) and counts
+// the idle cycles, never stepping through them.
+#pragma once
+
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <systemc>
+#include <tlm>
+#include <vector>
+
+#include "orgsim/isa/cpu.h"
+#include "orgsim/isa/memory.h"
+#include "orgsim/models/common/clocks.h"
+#include "orgsim/models/common/properties.h"
+
+namespace orgsim::models {
+
+class Sic;
+
+// Busy and idle core cycles, for processor usage.
+struct CoreUsage {
+  uint64_t busy_cycles = 0;
+  uint64_t idle_cycles = 0;
+};
+
+class Core : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(Core);
+  tlm_utils::simple_initiator_socket<Core> socket;  // to the system bus
+
+  Core(sc_core::sc_module_name name, Clocks& clocks);
+  ~Core() override;
+
+  isa::Cpu& cpu() { return *cpu_; }
+  isa::Memory& memory() { return memory_; }
+  const Clocks& clocks() const { return clocks_; }
+
+  // --- wiring (before simulation) --------------------------------------
+  void connect_sic(Sic* sic);
+  // Latency of an access that leaves the core (SDRAM, async memory), in
+  // core cycles, for an access issued at the given simulated time.
+  using ExternalLatency = std::function<uint32_t(uint32_t addr, unsigned bytes, bool write,
+                                                 bool line_fill, const sc_core::sc_time& at)>;
+  void set_external_latency(ExternalLatency f) { external_latency_ = std::move(f); }
+  // A memory region the core reaches through DMI (fetched when the
+  // simulation starts and again after an invalidation).
+  void add_dmi_region(uint32_t base, uint32_t size, bool writable, const std::string& what);
+  // Called when the core enters IDLE (the PLL relocks then).
+  std::function<void()> on_idle;
+  // Called once when the program ends (exit, fault, runaway).
+  std::function<void()> on_finish;
+
+  // --- state after the run ---------------------------------------------
+  bool finished() const { return finished_; }
+  isa::StopReason stop_reason() const { return stop_reason_; }
+  int exit_code() const { return exit_code_; }
+  CoreUsage usage() const { return usage_; }
+  // Simulated time of this core, including the part of the quantum it has
+  // run ahead of the kernel.
+  sc_core::sc_time local_time() const;
+  // Ends the program from outside (the simulation-control block's exit).
+  void finish(isa::StopReason why, int code);
+  // Stops the run loop at the next bundle boundary and holds the core until
+  // release() (a debugger); simulated time stops with it.
+  void hold();
+  void release();
+  bool held() const { return held_; }
+  // Ask for the core's attention at the next bundle boundary (a change the
+  // run loop must see soon, e.g. a debugger's request).
+  void poke();
+  // Called, on the core's thread, when the core stops for a debugger reason
+  // (breakpoint, step done, hold); the callee may block in wait().
+  std::function<void(isa::StopReason)> on_debug_stop;
+  sc_core::sc_event& finished_event() { return finished_event_; }
+  uint64_t mmr_errors() const { return mmr_errors_; }
+  // Text of the bundle at pc and a register dump, for fault reports.
+  std::string describe_pc(uint32_t pc);
+  std::string register_dump();
+
+ private:
+  void run_thread();
+  void map_dmi();
+  void apply_interrupts();
+  void wait_in_idle();
+  void irq_changed();
+  void invalidate_direct_mem_ptr(sc_dt::uint64 start, sc_dt::uint64 end);
+  static isa::AccessResult system_mmr(void* context, uint32_t addr, void* data, unsigned size,
+                                      bool write, uint32_t* cycles);
+  static uint32_t external_latency_hook(void* context, uint32_t addr, unsigned bytes, bool write,
+                                        bool line_fill, uint64_t now);
+  // Core cycles to local time within the chunk being run.
+  sc_core::sc_time chunk_time(uint64_t cycles_since_start) const;
+
+  Clocks& clocks_;
+  Property<sc_core::sc_time> quantum_;
+  Property<bool> timing_;
+  Property<std::string> caches_;
+  isa::Memory memory_;
+  std::unique_ptr<isa::Cpu> cpu_;
+  tlm_utils::tlm_quantumkeeper qk_;
+  Sic* sic_ = nullptr;
+  ExternalLatency external_latency_;
+  struct DmiRegion {
+    uint32_t base, size;
+    bool writable;
+    std::string what;
+    bool mapped = false;
+  };
+  std::vector<DmiRegion> regions_;
+  bool dmi_dirty_ = true;
+
+  bool in_run_ = false;
+  uint64_t chunk_cycles0_ = 0;  // stats().cycles at the start of the chunk
+  uint64_t chunk_timing0_ = 0;  // the cycle model's clock at the start of the chunk
+  sc_core::sc_time chunk_local0_;
+  sc_core::sc_event wake_event_;
+  sc_core::sc_event release_event_;
+  sc_core::sc_event finished_event_;
+  bool woken_ = false;
+  bool held_ = false;
+  bool hold_requested_ = false;
+  bool finished_ = false;
+  isa::StopReason stop_reason_ = isa::StopReason::None;
+  int exit_code_ = 0;
+  CoreUsage usage_;
+  uint64_t idle_remainder_ps_ = 0;
+  uint64_t mmr_errors_ = 0;
+};
+
+}  // namespace orgsim::models

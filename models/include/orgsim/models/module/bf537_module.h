@@ -1,0 +1,63 @@
+// One ADSP-BF537 module (a CM-BF537E-style core module on its carrier):
+// the core, its L1 memories, the system bus, the EBIU with SDRAM and flash,
+// and the system peripherals, wired as the Hardware Reference's block
+// diagram shows (docs/platform.md). The organism (testbench/) is made of
+// these; `orgsim run --firmware` runs one.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "memory/ram.h"
+#include "orgsim/isa/cpu.h"
+#include "orgsim/isa/elf.h"
+#include "orgsim/isa/syscalls.h"
+#include "orgsim/models/bus/router.h"
+#include "orgsim/models/common/clocks.h"
+#include "orgsim/models/common/properties.h"
+#include "orgsim/models/core/core.h"
+#include "orgsim/models/ctl/sim_control.h"
+#include "orgsim/models/ebiu/ebiu.h"
+#include "orgsim/models/pll/pll.h"
+#include "orgsim/models/sic/sic.h"
+
+namespace orgsim::models {
+
+class Bf537Module : public sc_core::sc_module {
+ public:
+  explicit Bf537Module(sc_core::sc_module_name name);
+  ~Bf537Module() override;
+
+  // Loads an ELF as a debugger would, with the memory set up (PLL and SDRAM
+  // controller programmed as the board's boot loader leaves them, unless
+  // the boot_preset property is off). virtual_env: a -msim program whose
+  // libgloss system calls the host serves (stdout, exit) as orgsim-run does;
+  // argv[0] is the program name.
+  void load_elf(const isa::ElfImage& image, bool virtual_env,
+                const std::vector<std::string>& argv = {});
+  const isa::ElfImage* elf() const { return elf_.get(); }
+
+  // Host bytes behind [addr, addr + len) when they are RAM or flash of this
+  // module, else nullptr.
+  uint8_t* host_pointer(uint32_t addr, uint32_t len);
+  bool debug_read(uint32_t addr, void* out, uint32_t len);
+  bool debug_write(uint32_t addr, const void* in, uint32_t len);
+
+  Clocks clocks;
+  Router bus;
+  Core core;
+  Ram l1_data_a, l1_data_b, l1_code, l1_code_cache, scratch, boot_rom;
+  Ebiu ebiu;
+  Sic sic;
+  Pll pll;
+  SimControl simctl;
+
+ private:
+  Property<bool> boot_preset_;
+  std::unique_ptr<isa::ElfImage> elf_;
+  std::unique_ptr<isa::HostSyscalls> syscalls_;
+};
+
+}  // namespace orgsim::models

@@ -1,0 +1,154 @@
+#include "orgsim/models/module/bf537_module.h"
+
+#include <cstring>
+
+#include "orgsim/bf537.h"
+#include "orgsim/isa/memory.h"
+
+namespace orgsim::models {
+
+namespace {
+const sc_core::sc_time kZero = sc_core::SC_ZERO_TIME;
+// The boot ROM occupies 2 KB; the rest of its 4 KB page reads as zero.
+constexpr uint32_t kBootRomPage = 0x1000;
+}  // namespace
+
+Bf537Module::Bf537Module(sc_core::sc_module_name name)
+    : sc_module(name),
+      bus("bus"),
+      core("core", clocks),
+      l1_data_a("l1_data_a", BF537_L1_DATA_SIZE, kZero, kZero, BF537_L1_DATA_A),
+      l1_data_b("l1_data_b", BF537_L1_DATA_SIZE, kZero, kZero, BF537_L1_DATA_B),
+      l1_code("l1_code", BF537_L1_CODE_SIZE, kZero, kZero, BF537_L1_CODE),
+      l1_code_cache("l1_code_cache", BF537_L1_CODE_CACHE_SIZE, kZero, kZero, BF537_L1_CODE_CACHE),
+      scratch("scratch", BF537_L1_SCRATCH_SIZE, kZero, kZero, BF537_L1_SCRATCH),
+      boot_rom("boot_rom", kBootRomPage, kZero, kZero, BF537_BOOTROM_BASE),
+      ebiu("ebiu", clocks),
+      sic("sic", clocks),
+      pll("pll", clocks),
+      simctl("simctl", clocks),
+      boot_preset_(this, "boot_preset", true,
+                   "ELF loading programs PLL and SDRAM as the boot loader would") {
+  core.socket.bind(bus.target);
+  bus.map(l1_data_a.socket, BF537_L1_DATA_A, BF537_L1_DATA_SIZE, "L1 data bank A");
+  bus.map(l1_data_b.socket, BF537_L1_DATA_B, BF537_L1_DATA_SIZE, "L1 data bank B");
+  bus.map(l1_code.socket, BF537_L1_CODE, BF537_L1_CODE_SIZE, "L1 instruction SRAM");
+  bus.map(l1_code_cache.socket, BF537_L1_CODE_CACHE, BF537_L1_CODE_CACHE_SIZE,
+          "L1 instruction SRAM/cache");
+  bus.map(scratch.socket, BF537_L1_SCRATCH, BF537_L1_SCRATCH_SIZE, "scratchpad");
+  bus.map(boot_rom.socket, BF537_BOOTROM_BASE, kBootRomPage, "boot ROM");
+  bus.map(ebiu.mem_socket, BF537_SDRAM_BASE, ebiu.sdram_size(), "SDRAM");
+  bus.map(ebiu.mem_socket, BF537_ASYNC_BASE, 4 * BF537_ASYNC_BANK_SIZE, "async memory");
+  for (Peripheral* p : std::initializer_list<Peripheral*>{&ebiu, &sic, &pll, &simctl}) {
+    bus.map(p->socket, p->base(), p->size(), p->name());
+  }
+
+  core.add_dmi_region(BF537_L1_DATA_A, BF537_L1_DATA_SIZE, true, "L1 data bank A");
+  core.add_dmi_region(BF537_L1_DATA_B, BF537_L1_DATA_SIZE, true, "L1 data bank B");
+  core.add_dmi_region(BF537_L1_CODE, BF537_L1_CODE_SIZE, true, "L1 instruction SRAM");
+  core.add_dmi_region(BF537_L1_CODE_CACHE, BF537_L1_CODE_CACHE_SIZE, true,
+                      "L1 instruction SRAM/cache");
+  core.add_dmi_region(BF537_L1_SCRATCH, BF537_L1_SCRATCH_SIZE, true, "scratchpad");
+  core.add_dmi_region(BF537_BOOTROM_BASE, kBootRomPage, false, "boot ROM");
+  core.add_dmi_region(BF537_SDRAM_BASE, ebiu.sdram_size(), true, "SDRAM");
+  core.add_dmi_region(BF537_ASYNC_BASE, Ebiu::kFlashWindow, false, "flash");
+  core.connect_sic(&sic);
+  core.set_external_latency(
+      [this](uint32_t addr, unsigned bytes, bool write, bool fill, const sc_core::sc_time& at) {
+        return ebiu.core_latency(addr, bytes, write, fill, at);
+      });
+  core.on_idle = [this] { pll.core_idle(); };
+  pll.wakeup_irq.connect(&sic, IRQ_PLL_WAKEUP);
+  // Bus masters other than the core write RAM behind its decoded code.
+  for (Ram* r : {&l1_code, &l1_code_cache, &l1_data_a, &l1_data_b, &scratch}) {
+    r->on_bus_write = [this](uint64_t addr, unsigned len) {
+      core.memory().note_external_write(uint32_t(addr), len);
+    };
+  }
+  ebiu.on_bus_write = [this](uint32_t addr, unsigned len) {
+    core.memory().note_external_write(addr, len);
+  };
+  simctl.read_string = [this](uint32_t addr) {
+    std::string s;
+    char c = 0;
+    while (s.size() < 127 && debug_read(addr + uint32_t(s.size()), &c, 1) && c) s += c;
+    return s;
+  };
+  simctl.on_exit = [this](int code) { core.finish(isa::StopReason::Exited, code); };
+}
+
+Bf537Module::~Bf537Module() = default;
+
+uint8_t* Bf537Module::host_pointer(uint32_t addr, uint32_t len) {
+  for (Ram* r : {&l1_data_a, &l1_data_b, &l1_code, &l1_code_cache, &scratch, &boot_rom}) {
+    if (addr >= r->base() && addr - r->base() < r->size() &&
+        len <= r->size() - (addr - r->base())) {
+      return r->data() + (addr - r->base());
+    }
+  }
+  if (addr < ebiu.sdram_size() && len <= ebiu.sdram_size() - addr) return ebiu.sdram() + addr;
+  const uint32_t off = addr - BF537_ASYNC_BASE;
+  if (addr >= BF537_ASYNC_BASE && off < Ebiu::kFlashWindow && len <= Ebiu::kFlashWindow - off) {
+    return ebiu.flash_window() + off;
+  }
+  return nullptr;
+}
+
+bool Bf537Module::debug_read(uint32_t addr, void* out, uint32_t len) {
+  auto* o = static_cast<uint8_t*>(out);
+  for (uint32_t k = 0; k < len; ++k) {
+    const uint8_t* p = host_pointer(addr + k, 1);
+    if (!p) return false;
+    o[k] = *p;
+  }
+  return true;
+}
+
+bool Bf537Module::debug_write(uint32_t addr, const void* in, uint32_t len) {
+  const auto* b = static_cast<const uint8_t*>(in);
+  for (uint32_t k = 0; k < len; ++k) {
+    uint8_t* p = host_pointer(addr + k, 1);
+    if (!p) return false;
+    *p = b[k];
+  }
+  core.memory().note_external_write(addr, len);
+  return true;
+}
+
+void Bf537Module::load_elf(const isa::ElfImage& image, bool virtual_env,
+                           const std::vector<std::string>& argv) {
+  elf_ = std::make_unique<isa::ElfImage>(image);
+  // The loader writes through a memory map of the same host storage the core
+  // will reach by DMI.
+  isa::Memory loader;
+  for (Ram* r : {&l1_data_a, &l1_data_b, &l1_code, &l1_code_cache, &scratch}) {
+    loader.map_direct(uint32_t(r->base()), uint32_t(r->size()), r->data());
+  }
+  loader.map_direct(0, ebiu.sdram_size(), ebiu.sdram());
+  loader.map_direct(BF537_ASYNC_BASE, Ebiu::kFlashWindow, ebiu.flash_window());
+  std::string error;
+  if (!isa::load_elf(image, loader, &error)) throw std::runtime_error(error);
+  if (boot_preset_.get()) {
+    // 25 MHz CLKIN, MSEL 20, CSEL 0, SSEL 5: CCLK 500 MHz, SCLK 100 MHz (the
+    // SRV-1's 500 MHz core), and the board's SDRAM set-up.
+    pll.preset(20 << PLL_CTL_MSEL_SHIFT, 0x0005);
+    ebiu.preset_board_setup();
+  }
+  isa::Cpu& cpu = core.cpu();
+  cpu.set_environment(virtual_env ? isa::Environment::Virtual : isa::Environment::Operating);
+  cpu.reset(image.entry);
+  if (virtual_env) {
+    // As orgsim-run: the stack at the top of SDRAM, caches on over all of
+    // external memory (such programs cannot set them up).
+    cpu.s.sp() = ebiu.sdram_size();
+    cpu.ksp = ebiu.sdram_size();
+    cpu.s.usp = ebiu.sdram_size();
+    cpu.timing().set_cache_mode(isa::CacheMode::AllCached);
+    std::vector<std::string> args = argv;
+    if (args.empty()) args.push_back("program");
+    syscalls_ = std::make_unique<isa::HostSyscalls>(args, std::string());
+    syscalls_->attach(cpu);
+  }
+}
+
+}  // namespace orgsim::models
