@@ -32,6 +32,60 @@
 #define BF537_SYSMMR_END 0xFFE00000u
 #define BF537_COREMMR_BASE 0xFFE00000u
 
+/* ---- core MMRs (ADSP-BF53x/BF56x Programming Reference) ---------------- */
+#define DMEM_CONTROL 0xFFE00004u
+#define DCPLB_STATUS 0xFFE00008u
+#define DCPLB_FAULT_ADDR 0xFFE0000Cu
+#define DCPLB_ADDR0 0xFFE00100u /* n: + 4 * n, 16 entries */
+#define DCPLB_DATA0 0xFFE00200u
+#define IMEM_CONTROL 0xFFE01004u
+#define ICPLB_STATUS 0xFFE01008u
+#define ICPLB_FAULT_ADDR 0xFFE0100Cu
+#define ICPLB_ADDR0 0xFFE01100u
+#define ICPLB_DATA0 0xFFE01200u
+#define CPLB_ENTRIES 16
+#define EVT0 0xFFE02000u /* EVTn: + 4 * n */
+#define IMASK 0xFFE02104u
+#define IPEND 0xFFE02108u
+#define ILAT 0xFFE0210Cu
+#define IPRIO 0xFFE02110u
+#define TCNTL 0xFFE03000u
+#define TPERIOD 0xFFE03004u
+#define TSCALE 0xFFE03008u
+#define TCOUNT 0xFFE0300Cu
+/* IMEM_CONTROL / DMEM_CONTROL */
+#define IMEM_ENICPLB 0x0002u
+#define IMEM_IMC 0x0004u
+#define DMEM_ENDCPLB 0x0002u
+#define DMEM_DMC_AB_SRAM 0x0000u
+#define DMEM_DMC_ACACHE_BSRAM 0x0008u
+#define DMEM_DMC_AB_CACHE 0x000Cu
+/* ICPLB_DATA / DCPLB_DATA */
+#define CPLB_VALID 0x00000001u
+#define CPLB_LOCK 0x00000002u
+#define CPLB_USER_RD 0x00000004u
+#define CPLB_USER_WR 0x00000008u
+#define CPLB_SUPV_WR 0x00000010u
+#define CPLB_DIRTY 0x00000080u
+#define CPLB_LRUPRIO 0x00000100u
+#define CPLB_L1_CHBL 0x00001000u
+#define CPLB_WT 0x00004000u
+#define CPLB_L1_AOW 0x00008000u
+#define PAGE_SIZE_1KB 0x00000000u
+#define PAGE_SIZE_4KB 0x00010000u
+#define PAGE_SIZE_1MB 0x00020000u
+#define PAGE_SIZE_4MB 0x00030000u
+/* TCNTL */
+#define TCNTL_TMPWR 0x0001u
+#define TCNTL_TMREN 0x0002u
+#define TCNTL_TAUTORLD 0x0004u
+#define TCNTL_TINT 0x0008u
+/* SEQSTAT fields, SYSCFG bits */
+#define SEQSTAT_EXCAUSE_MASK 0x0000003Fu
+#define SEQSTAT_HWERRCAUSE_SHIFT 14
+#define SEQSTAT_HWERRCAUSE_MASK 0x0007C000u
+#define SYSCFG_CCEN 0x0002u
+
 /* ---- clocks and power (PLL/VR) ---------------------------------------- */
 #define PLL_CTL 0xFFC00000u
 #define PLL_DIV 0xFFC00004u
@@ -50,6 +104,7 @@
 #define PLL_DIV_CSEL_SHIFT 4
 #define PLL_DIV_CSEL_MASK 0x0030u
 #define PLL_STAT_PLL_LOCKED 0x0020u
+#define PLL_LOCKCNT_RESET 0x0200u
 
 /* ---- system interrupt controller -------------------------------------- */
 #define SWRST 0xFFC00100u
@@ -100,6 +155,28 @@
 #define RTC_SWCNT 0xFFC0030Cu
 #define RTC_ALARM 0xFFC00310u
 #define RTC_PREN 0xFFC00314u
+#define WDOG_WDEV_RESET 0x0000u
+#define WDOG_WDEV_NMI 0x0002u
+#define WDOG_WDEV_GPI 0x0004u
+#define WDOG_WDEV_NONE 0x0006u
+#define WDOG_WDEN_MASK 0x0FF0u
+#define WDOG_DISABLE 0x0AD0u /* WDEN = 0xAD */
+#define WDOG_WDRO 0x8000u
+/* RTC_STAT fields; RTC_ICTL/RTC_ISTAT event bits */
+#define RTC_SECONDS_MASK 0x0000003Fu
+#define RTC_MINUTES_SHIFT 6
+#define RTC_HOURS_SHIFT 12
+#define RTC_DAYS_SHIFT 17
+#define RTC_STOPWATCH 0x0001u
+#define RTC_ALARM_EVENT 0x0002u
+#define RTC_SECOND_EVENT 0x0004u
+#define RTC_MINUTE_EVENT 0x0008u
+#define RTC_HOUR_EVENT 0x0010u
+#define RTC_DAY_EVENT 0x0020u
+#define RTC_DAY_ALARM 0x0040u
+#define RTC_WRITE_PENDING 0x4000u /* ISTAT */
+#define RTC_WRITE_COMPLETE 0x8000u
+#define RTC_PREN_EN 0x0001u
 
 /* ---- UARTs ------------------------------------------------------------ */
 #define UART0_BASE 0xFFC00400u
@@ -128,6 +205,10 @@
 #define UART_IER_ETBEI 0x02u
 #define UART_IER_ELSI 0x04u
 #define UART_GCTL_UCEN 0x01u
+#define UART_LCR_WLS_8 0x03u
+#define UART_LCR_STB 0x04u
+#define UART_LCR_PEN 0x08u
+#define UART_IIR_NINT 0x01u
 
 /* ---- SPI -------------------------------------------------------------- */
 #define SPI_CTL 0xFFC00500u
@@ -137,6 +218,31 @@
 #define SPI_RDBR 0xFFC00510u
 #define SPI_BAUD 0xFFC00514u
 #define SPI_SHADOW 0xFFC00518u
+#define SPI_TIMOD_RX 0x0000u /* start on RDBR read */
+#define SPI_TIMOD_TX 0x0001u /* start on TDBR write */
+#define SPI_TIMOD_DMA_RX 0x0002u
+#define SPI_TIMOD_DMA_TX 0x0003u
+#define SPI_SZ 0x0004u
+#define SPI_GM 0x0008u
+#define SPI_PSSE 0x0010u
+#define SPI_EMISO 0x0020u
+#define SPI_SIZE16 0x0100u
+#define SPI_LSBF 0x0200u
+#define SPI_CPHA 0x0400u
+#define SPI_CPOL 0x0800u
+#define SPI_MSTR 0x1000u
+#define SPI_WOM 0x2000u
+#define SPI_SPE 0x4000u
+#define SPI_STAT_SPIF 0x0001u
+#define SPI_STAT_MODF 0x0002u
+#define SPI_STAT_TXE 0x0004u
+#define SPI_STAT_TXS 0x0008u
+#define SPI_STAT_RBSY 0x0010u
+#define SPI_STAT_RXS 0x0020u
+#define SPI_STAT_TXCOL 0x0040u
+/* SPI_FLG: FLSn enables slave select n, FLGn is its level */
+#define SPI_FLG_FLS(n) (1u << (n))
+#define SPI_FLG_FLG(n) (1u << ((n) + 8))
 
 /* ---- general-purpose timers ------------------------------------------- */
 #define TIMER0_CONFIG 0xFFC00600u /* timer n: + n * 0x10 */
@@ -159,6 +265,11 @@
 #define TIMER_CLK_SEL 0x0080u
 #define TIMER_TOGGLE_HI 0x0100u
 #define TIMER_EMU_RUN 0x0200u
+#define TIMER_ERR_TYP_MASK 0xC000u
+/* TIMER_STATUS bits of timer n (0-7) */
+#define TIMER_STATUS_TIMIL(n) (1u << ((n) < 4 ? (n) : (n) + 12))
+#define TIMER_STATUS_TOVF(n) (1u << ((n) < 4 ? (n) + 4 : (n) + 16))
+#define TIMER_STATUS_TRUN(n) (1u << ((n) < 4 ? (n) + 12 : (n) + 24))
 
 /* ---- GPIO ports F, G, H ----------------------------------------------- */
 #define PORTFIO_BASE 0xFFC00700u
@@ -200,6 +311,24 @@
 #define EBIU_SDSTAT_SDRS 0x0008u
 #define EBIU_SDSTAT_SDEASE 0x0010u
 #define EBIU_SDSTAT_BGSTAT 0x0020u
+#define EBIU_SDGCTL_SCTLE 0x00000001u
+#define EBIU_SDGCTL_CL_SHIFT 2
+#define EBIU_SDGCTL_TRAS_SHIFT 6
+#define EBIU_SDGCTL_TRP_SHIFT 11
+#define EBIU_SDGCTL_TRCD_SHIFT 15
+#define EBIU_SDGCTL_TWR_SHIFT 19
+#define EBIU_SDGCTL_PUPSD 0x00200000u
+#define EBIU_SDGCTL_PSM 0x00400000u
+#define EBIU_SDGCTL_PSS 0x00800000u
+#define EBIU_SDGCTL_SRFS 0x01000000u
+#define EBIU_SDGCTL_EBUFE 0x02000000u
+#define EBIU_SDGCTL_FBBRW 0x04000000u
+#define EBIU_SDGCTL_EMREN 0x10000000u
+#define EBIU_SDGCTL_TCSR 0x20000000u
+#define EBIU_SDGCTL_CDDBG 0x40000000u
+#define EBIU_SDBCTL_EBE 0x0001u
+#define EBIU_SDBCTL_EBSZ_SHIFT 1 /* 0: 16 MB ... 5: 512 MB */
+#define EBIU_SDBCTL_EBCAW_SHIFT 4 /* 0: 8 ... 3: 11 column bits */
 
 /* ---- DMA -------------------------------------------------------------- */
 #define DMA_TC_PER 0xFFC00B0Cu
@@ -294,6 +423,39 @@
 #define TWI_XMT_DATA16 0xFFC01484u
 #define TWI_RCV_DATA8 0xFFC01488u
 #define TWI_RCV_DATA16 0xFFC0148Cu
+#define TWI_CONTROL_PRESCALE_MASK 0x007Fu
+#define TWI_ENA 0x0080u
+#define TWI_SCCB 0x0200u
+#define TWI_CLKLOW(n) ((n) & 0xFFu)
+#define TWI_CLKHI(n) (((n) & 0xFFu) << 8)
+#define TWI_MEN 0x0001u /* TWI_MASTER_CTL */
+#define TWI_MADD_LEN 0x0002u
+#define TWI_MDIR 0x0004u /* 1: master receive */
+#define TWI_FAST 0x0008u
+#define TWI_STOP 0x0010u
+#define TWI_RSTART 0x0020u
+#define TWI_DCNT_SHIFT 6
+#define TWI_DCNT_MASK 0x3FC0u
+#define TWI_MPROG 0x0001u /* TWI_MASTER_STAT */
+#define TWI_LOSTARB 0x0002u
+#define TWI_ANAK 0x0004u
+#define TWI_DNAK 0x0008u
+#define TWI_BUFRDERR 0x0010u
+#define TWI_BUFWRERR 0x0020u
+#define TWI_BUSBUSY 0x0100u
+#define TWI_INT_SINIT 0x0001u /* TWI_INT_STAT / TWI_INT_MASK */
+#define TWI_INT_SCOMP 0x0002u
+#define TWI_INT_SERR 0x0004u
+#define TWI_INT_SOVF 0x0008u
+#define TWI_INT_MCOMP 0x0010u
+#define TWI_INT_MERR 0x0020u
+#define TWI_INT_XMTSERV 0x0040u
+#define TWI_INT_RCVSERV 0x0080u
+#define TWI_XMTFLUSH 0x0001u /* TWI_FIFO_CTL */
+#define TWI_RCVFLUSH 0x0002u
+#define TWI_XMTSTAT_MASK 0x0003u /* TWI_FIFO_STAT: 0 empty, 1 one byte, 3 full */
+#define TWI_RCVSTAT_MASK 0x000Cu
+#define TWI_RCVSTAT_SHIFT 2
 
 /* ---- EMAC ------------------------------------------------------------- */
 #define EMAC_BASE 0xFFC03000u
@@ -314,6 +476,31 @@
 #define EMAC_TX_STKY 0xFFC03078u
 #define EMAC_TX_IRQE 0xFFC0307Cu
 #define EMAC_MMC_CTL 0xFFC03080u
+#define EMAC_OPMODE_RE 0x00000001u
+#define EMAC_OPMODE_ASTP 0x00000002u
+#define EMAC_OPMODE_PR 0x00000080u
+#define EMAC_OPMODE_PSF 0x00000800u
+#define EMAC_OPMODE_RAF 0x00001000u
+#define EMAC_OPMODE_TE 0x00010000u
+#define EMAC_OPMODE_DTXPAD 0x00020000u
+#define EMAC_OPMODE_DTXCRC 0x00040000u
+#define EMAC_OPMODE_RMII 0x01000000u
+#define EMAC_OPMODE_FDMODE 0x04000000u
+#define EMAC_OPMODE_LB 0x08000000u
+#define EMAC_STAADD_STABUSY 0x0001u
+#define EMAC_STAADD_STAOP 0x0002u /* 1: write */
+#define EMAC_STAADD_REGAD_SHIFT 6
+#define EMAC_STAADD_PHYAD_SHIFT 11
+#define EMAC_SYSCTL_PHYIE 0x0001u
+#define EMAC_SYSCTL_RXDWA 0x0002u
+#define EMAC_SYSCTL_RXCKS 0x0004u
+#define EMAC_SYSCTL_MDCDIV_SHIFT 8
+#define EMAC_RX_FRLEN_MASK 0x000007FFu
+#define EMAC_RX_COMP 0x00001000u
+#define EMAC_RX_OK 0x00002000u
+#define EMAC_RX_ACCEPT 0x80000000u
+#define EMAC_TX_COMP 0x00000001u
+#define EMAC_TX_OK 0x00000002u
 
 /* ---- orgsim's simulation-control block --------------------------------
  * Not a BF537 peripheral: a small MMR block in a reserved part of the system
