@@ -21,6 +21,7 @@ add_library(orgsim_models STATIC
   ebiu/ebiu.cc
   ctl/sim_control.cc
   module/bf537_module.cc
+  profile/profiler.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)

@@ -45,10 +45,6 @@ namespace {
 
 using namespace orgsim::isa;
 
-constexpr int kExitUsage = 125, kExitLoad = 126, kExitIdle = 131, kExitIllegal = 132,
-              kExitTrap = 133, kExitDoubleFault = 134, kExitMisaligned = 135, kExitAccess = 139,
-              kExitRunaway = 152;
-
 // BF537 memory map as the GNU simulator builds it (sim/bfin/machs.c).
 constexpr uint32_t kSdramSize = 128 * 1024 * 1024;  // "memory-size" default, at 0
 constexpr uint32_t kScratch = 0xFFB00000, kScratchSize = 0x1000;
@@ -265,18 +261,6 @@ void map_memory(Memory& mem, Environment env) {
 void console(void*, const char* text, size_t len) { std::fwrite(text, 1, len, stdout); }
 
 void dump_registers(std::FILE* out, const Cpu& cpu) { std::fputs(register_dump(cpu).c_str(), out); }
-
-int fault_exit_code(uint8_t excause) {
-  if (excause < 0x10 || excause == EXC_SINGLE_STEP) return kExitTrap;
-  switch (excause) {
-    case EXC_UNDEF_INSN:
-    case EXC_ILLEGAL_COMBINATION: return kExitIllegal;
-    case EXC_UNRECOVERABLE: return kExitDoubleFault;
-    case EXC_DATA_MISALIGNED:
-    case EXC_INSN_MISALIGNED: return kExitMisaligned;
-    default: return kExitAccess;
-  }
-}
 
 void report(Cpu& cpu, const ElfImage& image, const char* what, uint32_t pc) {
   std::fflush(stdout);

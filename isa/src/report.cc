@@ -55,4 +55,16 @@ std::string register_dump(const Cpu& cpu) {
   return out;
 }
 
+int fault_exit_code(uint8_t excause) {
+  if (excause < 0x10 || excause == EXC_SINGLE_STEP) return kExitTrap;
+  switch (excause) {
+    case EXC_UNDEF_INSN:
+    case EXC_ILLEGAL_COMBINATION: return kExitIllegal;
+    case EXC_UNRECOVERABLE: return kExitDoubleFault;
+    case EXC_DATA_MISALIGNED:
+    case EXC_INSN_MISALIGNED: return kExitMisaligned;
+    default: return kExitAccess;
+  }
+}
+
 }  // namespace orgsim::isa

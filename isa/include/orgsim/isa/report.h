@@ -16,4 +16,12 @@ std::string bundle_text(Memory& mem, uint32_t pc, unsigned* length);
 // Every register, a few per line, each line indented by two spaces.
 std::string register_dump(const Cpu& cpu);
 
+// Exit statuses of runs that end other than by the program's exit, shared
+// by orgsim-run and `orgsim run` (docs/isa.md).
+constexpr int kExitUsage = 125, kExitLoad = 126, kExitIdle = 131, kExitIllegal = 132,
+              kExitTrap = 133, kExitDoubleFault = 134, kExitMisaligned = 135, kExitAccess = 139,
+              kExitRunaway = 152;
+// The exit status for an unhandled exception with this EXCAUSE.
+int fault_exit_code(uint8_t excause);
+
 }  // namespace orgsim::isa
