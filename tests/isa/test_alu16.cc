@@ -350,13 +350,9 @@ TEST_F(Alu16, LoadImmediateIllegalModes) {
 
 // --- parallel issue ------------------------------------------------------------------
 
-class Alu16Parallel : public Snippet {
- protected:
-  void SetUp() override {
-    Snippet::SetUp();
-    if (execute("mnop;\n") != -1) GTEST_SKIP() << "MNOP (dsp32mac) is not implemented yet";
-  }
-};
+// MNOP (dsp32mac) is implemented: a fault here fails the tests, it does not
+// skip them.
+class Alu16Parallel : public Snippet {};
 
 TEST_F(Alu16Parallel, AluGroupsAreIllegalInEitherSlot) {
   const uint16_t load = 0x9000;  // R0 = [P0++], legal in the first 16-bit slot

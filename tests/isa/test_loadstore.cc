@@ -246,13 +246,9 @@ TEST_F(LoadStore, BitReversedIndexModify) {
 
 // --- parallel issue ---------------------------------------------------------------------
 
-class LoadStoreParallel : public LoadStore {
- protected:
-  void SetUp() override {
-    LoadStore::SetUp();
-    if (execute("mnop;\n") != -1) GTEST_SKIP() << "MNOP (dsp32mac) is not implemented yet";
-  }
-};
+// MNOP and DISALGNEXCPT are implemented: a fault fails these tests, it does
+// not skip them.
+class LoadStoreParallel : public LoadStore {};
 
 TEST_F(LoadStoreParallel, TwoLoadsInOneBundle) {
   run(li("P0", D) + li("I0", D + 8) +
@@ -284,7 +280,6 @@ TEST_F(LoadStoreParallel, SlotRules) {
 }
 
 TEST_F(LoadStoreParallel, DisalignexcptMasksTheIndexAddress) {
-  if (execute("DISALGNEXCPT;\n") != -1) GTEST_SKIP() << "DISALGNEXCPT not implemented yet";
   run(li("I0", D + 6) + "DISALGNEXCPT || R0 = [I0++] || R1.L = W[I0];\n");
   EXPECT_EQ(r(0), 0x8001F0F0u);
   EXPECT_EQ(r(1), 0x8001u);

@@ -34,7 +34,14 @@ set_tests_properties(vision_osv_calibrate PROPERTIES FIXTURES_SETUP vision_calib
 
 # Our SURF (float, fixed) against OpenCV's SIFT and ORB (docs/vision.md,
 # "SURF against SIFT and ORB"); --check asserts the facts listed there.
+# Without OpenCV's features2d (vision/CMakeLists.txt) surf-compare is not built;
+# the test then does not vanish: configure warns and the test fails, saying why.
 if(TARGET surf-compare)
   add_test(NAME vision_surf_compare COMMAND surf-compare --data ${ORGSIM_OPENCV_DATA} --check)
   set_tests_properties(vision_surf_compare PROPERTIES TIMEOUT 120)
+else()
+  message(WARNING "OpenCV features2d not found: surf-compare is not built and the CTest "
+                  "vision_surf_compare fails (install libopencv-dev, or tools/bootstrap)")
+  add_test(NAME vision_surf_compare
+    COMMAND sh -c "echo 'vision_surf_compare: surf-compare was not built (OpenCV features2d not found at configure time)'; exit 1")
 endif()

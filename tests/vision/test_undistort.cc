@@ -131,7 +131,10 @@ double straightness(const std::vector<cv::Point2f> &c, cv::Size board) {
 // answer: the residual drops below 0.25 px and below half the original.
 TEST(VisionUndistort, CalibratedTableStraightensChessboards) {
   std::ifstream f(ORGSIM_VISION_TABLE, std::ios::binary);
-  if (!f) GTEST_SKIP() << "no table at " << ORGSIM_VISION_TABLE << " (run the vision_osv_calibrate test first)";
+  // A missing table means the calibration failed (or its fixture did not run):
+  // a failure, not a skip.
+  ASSERT_TRUE(f) << "no table at " << ORGSIM_VISION_TABLE
+                 << " (run the vision_osv_calibrate test first)";
   std::vector<uint8_t> blob((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   std::vector<uint16_t> aligned((blob.size() + 1) / 2);
   std::memcpy(aligned.data(), blob.data(), blob.size());

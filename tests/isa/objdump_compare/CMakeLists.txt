@@ -8,6 +8,12 @@ target_compile_definitions(objdump_compare PRIVATE
 add_test(NAME isa_objdump_compare_suite COMMAND objdump_compare --suite)
 set_tests_properties(isa_objdump_compare_suite PROPERTIES TIMEOUT 900)
 add_test(NAME isa_objdump_compare_random COMMAND objdump_compare --random 200000 --seed 1)
+# A file that does not assemble fails the comparison (exit 1, named), next to
+# one that does.
+add_test(NAME isa_objdump_compare_unassembled
+  COMMAND sh -c "\"$1\" \"$2\" \"$3\" > out.txt 2>&1; rc=$?; cat out.txt; test $rc -eq 1 && grep -q 'did not assemble: .*does_not_assemble.s' out.txt && grep -q 'assembled 1 files, 1 did not assemble' out.txt" sh
+          $<TARGET_FILE:objdump_compare> ${CMAKE_CURRENT_SOURCE_DIR}/does_not_assemble.s
+          ${PROJECT_SOURCE_DIR}/tests/timing/hwloop.S)
 
 # Over the differential corpus's ELF files (tests/diff: every case at -O0/-O2/-Os,
 # newlib included): every executable section, whitespace-normalised. The driver

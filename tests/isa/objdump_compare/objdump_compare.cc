@@ -24,8 +24,8 @@
 // an "Address .. is out of bounds." (counted as skipped) or blank; any other
 // line counts as unrecognised. Mismatches are reported with file,
 // address, function+offset and both texts.
-// Exit status: 0 when every line matched, 1 on mismatches or unrecognised
-// lines, 2 on setup errors.
+// Exit status: 0 when every line matched, 1 on mismatches, unrecognised
+// lines or a .s/.S file that did not assemble, 2 on setup errors.
 #include <glob.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -453,6 +453,8 @@ int main(int argc, char** argv) {
     if (ends_with(f, ".s") || ends_with(f, ".S")) {
       obj = assemble(f);
       if (obj.empty()) {
+        // A file that does not assemble is not compared: a failure, not a skip.
+        std::printf("did not assemble: %s\n", f.c_str());
         ++failed;
         continue;
       }
@@ -472,5 +474,5 @@ int main(int argc, char** argv) {
   if (keep.empty()) run("rm -rf '" + g_workdir + "'");
   if (suite && assembled == 0) return 2;
   const auto bad = [](const Totals& t) { return t.reported() > 0; };
-  return bad(total) || bad(random_totals) ? 1 : 0;
+  return bad(total) || bad(random_totals) || failed ? 1 : 0;
 }
