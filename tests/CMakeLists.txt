@@ -61,10 +61,12 @@ if(ORGSIM_FUZZ)
 endif()
 
 # The GNU simulator's Blackfin test suite (gdb sim/testsuite/bfin) on
-# orgsim-run with the cycle model on. Known failures are tolerated: the test
-# passes when at least --expect-min-pass tests pass (823 of 831: all but the 4
-# memory-DMA .c tests, which need the platform DMA controller; the 4 suite
-# xfails are skipped). The suite comes from design verification with ideal
+# orgsim-run with the cycle model on, judged by name: only the tests listed in
+# isa/gnu_suite/expected_failures.txt (the 4 memory-DMA .c tests, which need
+# the platform DMA controller; the suite's 4 xfails) may fail, and they must
+# (a listed test that passes is reported and fails the test, so the list stays
+# true); also at least --expect-min-pass tests pass (823 of 831). The suite
+# comes from design verification with ideal
 # memory, and its core-timer tests count cycles between interrupts: with code
 # fetched uncached from SDRAM their handlers outlast the timer period, so the
 # suite runs with both L1 caches on over external memory (--caches all).
@@ -75,8 +77,19 @@ if(Python3_FOUND)
             --sim "$<TARGET_FILE:orgsim-run> --caches all"
             --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
             --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite
-            --jobs 2 --expect-min-pass 823)
+            --jobs 2 --expect-min-pass 823
+            --expected-failures ${CMAKE_CURRENT_SOURCE_DIR}/isa/gnu_suite/expected_failures.txt)
   set_tests_properties(isa_gnu_suite PROPERTIES TIMEOUT 3600)
+  # The judging itself: an unlisted failure, a listed test that passes and a
+  # listed name the suite lacks each fail the run (fake results, then two real
+  # tests through --filter).
+  add_test(NAME isa_gnu_suite_judging
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/isa/gnu_suite/test_judging.py
+            --sim "$<TARGET_FILE:orgsim-run> --caches all"
+            --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
+            --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite-judging
+            --expected-failures ${CMAKE_CURRENT_SOURCE_DIR}/isa/gnu_suite/expected_failures.txt)
+  set_tests_properties(isa_gnu_suite_judging PROPERTIES TIMEOUT 300)
 endif()
 
 # The cross-built smoke program on orgsim's own ISS, directly and through the

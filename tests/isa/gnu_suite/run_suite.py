@@ -16,6 +16,12 @@ Built programs are cached in the build directory, keyed by the source, the
 suite's include files and the build commands.
 
 Ends with a line "N passed, N failed, N skipped".
+
+With --expected-failures FILE the run is judged by name: FILE lists the tests
+expected not to pass (one name a line, `#` comments); any other test that does
+not pass (FAIL, XFAIL, UNSUPPORTED, UNTESTED) fails the run, whatever the
+count, and so does a listed test that passes (the list must be kept true) or a
+listed name the suite does not have.
 """
 
 import argparse
@@ -238,6 +244,36 @@ def run_test(test, builder, sim_cmd, timeout):
     return ("PASS" if ok else "FAIL"), detail
 
 
+def read_expected_failures(path):
+    """Test names from FILE: one a line, `#` starts a comment."""
+    names = []
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line:
+                names.append(line)
+    return names
+
+
+def judge_by_name(tests, results, expected, filtered, list_path):
+    """Problems (one line each) when the results are judged against the expected failures."""
+    problems = []
+    ran = {t.name for t in tests}
+    for t in tests:
+        res = results[t.name][0]
+        passed = res in ("PASS", "XPASS")
+        if t.name in expected and passed:
+            problems.append("expected failure now passes: %s (%s; remove it from %s)" %
+                            (t.name, res, list_path))
+        elif t.name not in expected and not passed:
+            first = results[t.name][1].split("\n")[0]
+            problems.append("unexpected %s: %s  (%s)" % (res, t.name, first))
+    if not filtered:
+        for name in sorted(set(expected) - ran):
+            problems.append("listed in %s but not in the suite: %s" % (list_path, name))
+    return problems
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("suite", nargs="?", default=None,
@@ -252,7 +288,10 @@ def main():
     ap.add_argument("--expect-min-pass", type=int, default=None,
                     help="exit 0 when at least N tests pass (known failures tolerated)")
     ap.add_argument("--toolchain-dir", default=None, help="bfin-elf toolchain prefix")
+    ap.add_argument("--expected-failures", default=None, metavar="FILE",
+                    help="judge by name: only the tests listed in FILE may fail, and they must")
     args = ap.parse_args()
+    expected = read_expected_failures(args.expected_failures) if args.expected_failures else None
 
     suite = os.path.abspath(args.suite or default_suite_dir())
     if not os.path.isdir(suite):
@@ -321,11 +360,23 @@ def main():
     detail = ", ".join("%d %s" % (v, k) for k, v in sorted(counts.items()))
     print("results: %s; log: %s" % (detail, log_path))
     print("%d passed, %d failed, %d skipped" % (passed, failed, skipped))
+    status = None
+    if expected is not None:
+        problems = judge_by_name(tests, results, expected, bool(args.filter),
+                                 args.expected_failures)
+        for p in problems:
+            print("run_suite: " + p)
+        print("run_suite: judged by name against %s (%d listed): %s" % (
+            args.expected_failures, len(expected),
+            "%d problem(s)" % len(problems) if problems else "ok"))
+        status = 1 if problems else 0
     if args.expect_min_pass is not None:
         if passed < args.expect_min_pass:
             print("run_suite: expected at least %d passes" % args.expect_min_pass, file=sys.stderr)
             return 1
-        return 0
+        return status or 0
+    if status is not None:
+        return status
     return 0 if failed == 0 else 1
 
 
