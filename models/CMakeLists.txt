@@ -21,6 +21,8 @@ add_library(orgsim_models STATIC
   ebiu/ebiu.cc
   ctl/sim_control.cc
   module/bf537_module.cc
+  uart/uart.cc
+  uart/uart_backend.cc
   profile/profiler.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -159,6 +159,7 @@
 #define WDOG_WDEV_NMI 0x0002u
 #define WDOG_WDEV_GPI 0x0004u
 #define WDOG_WDEV_NONE 0x0006u
+#define WDOG_WDEV_MASK 0x0006u
 #define WDOG_WDEN_MASK 0x0FF0u
 #define WDOG_DISABLE 0x0AD0u /* WDEN = 0xAD */
 #define WDOG_WDRO 0x8000u
@@ -209,6 +210,14 @@
 #define UART_LCR_STB 0x04u
 #define UART_LCR_PEN 0x08u
 #define UART_IIR_NINT 0x01u
+#define UART_IIR_THRE 0x02u /* IIR STATUS b2:1 = 01: THR empty */
+#define UART_IIR_RDR 0x04u  /* 10: receive data ready */
+#define UART_IIR_RLS 0x06u  /* 11: receive line status */
+#define UART_LCR_WLS_MASK 0x03u /* word length 5 + WLS */
+#define UART_LCR_EPS 0x10u
+#define UART_LCR_STP 0x20u
+#define UART_LCR_SB 0x40u
+#define UART_MCR_LOOP_ENA 0x10u
 
 /* ---- SPI -------------------------------------------------------------- */
 #define SPI_CTL 0xFFC00500u
@@ -266,6 +275,8 @@
 #define TIMER_TOGGLE_HI 0x0100u
 #define TIMER_EMU_RUN 0x0200u
 #define TIMER_ERR_TYP_MASK 0xC000u
+#define TIMER_ERR_TYP_SHIFT 14 /* 01 overflow, 10 period error, 11 width error */
+#define TIMER_TMODE_MASK 0x0003u
 /* TIMER_STATUS bits of timer n (0-7) */
 #define TIMER_STATUS_TIMIL(n) (1u << ((n) < 4 ? (n) : (n) + 12))
 #define TIMER_STATUS_TOVF(n) (1u << ((n) < 4 ? (n) + 4 : (n) + 16))
