@@ -27,6 +27,7 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       sic("sic", clocks),
       pll("pll", clocks),
       simctl("simctl", clocks),
+      dma("dma", clocks),
       boot_preset_(this, "boot_preset", true,
                    "ELF loading programs PLL and SDRAM as the boot loader would") {
   core.socket.bind(bus.target);
@@ -75,6 +76,23 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
     return s;
   };
   simctl.on_exit = [this](int code) { core.finish(isa::StopReason::Exited, code); };
+  // DMA: its registers on the peripheral bus, its traffic through the same
+  // router as the core's (L1 RAMs, EBIU), its interrupts to the SIC.
+  bus.map(dma.socket, dma.base(), dma.size(), dma.name());
+  dma.mem.bind(bus.target);
+  dma.connect_irqs(&sic);
+  dma.is_cache = [this](uint32_t addr) {
+    const isa::Cpu& cpu = core.cpu();
+    const uint32_t imem = cpu.mmu[isa::Cpu::kImemControlIndex];
+    const uint32_t dmc = cpu.mmu[isa::Cpu::kDmemControlIndex] & DMEM_DMC_AB_CACHE;
+    auto in = [addr](uint32_t base, uint32_t size) { return addr >= base && addr - base < size; };
+    if ((imem & IMEM_IMC) && in(BF537_L1_CODE_CACHE, BF537_L1_CODE_CACHE_SIZE)) return true;
+    const uint32_t half = BF537_L1_DATA_CACHE_OFFSET;
+    if (dmc == DMEM_DMC_ACACHE_BSRAM || dmc == DMEM_DMC_AB_CACHE) {
+      if (in(BF537_L1_DATA_A + half, half)) return true;
+    }
+    return dmc == DMEM_DMC_AB_CACHE && in(BF537_L1_DATA_B + half, half);
+  };
 }
 
 Bf537Module::~Bf537Module() = default;

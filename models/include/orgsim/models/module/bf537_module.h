@@ -19,6 +19,7 @@
 #include "orgsim/models/common/properties.h"
 #include "orgsim/models/core/core.h"
 #include "orgsim/models/ctl/sim_control.h"
+#include "orgsim/models/dma/dma.h"
 #include "orgsim/models/ebiu/ebiu.h"
 #include "orgsim/models/pll/pll.h"
 #include "orgsim/models/sic/sic.h"
@@ -53,6 +54,7 @@ class Bf537Module : public sc_core::sc_module {
   Sic sic;
   Pll pll;
   SimControl simctl;
+  DmaController dma;
 
  private:
   Property<bool> boot_preset_;
