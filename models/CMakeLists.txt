@@ -20,6 +20,9 @@ add_library(orgsim_models STATIC
   pll/pll.cc
   ebiu/ebiu.cc
   ctl/sim_control.cc
+  emac/ethernet_port.cc
+  emac/phy.cc
+  emac/emac.cc
   twi/twi.cc
   camera/frame_source.cc
   camera/yuv422.cc
