@@ -31,6 +31,9 @@ add_library(orgsim_models STATIC
   module/bf537_module.cc
   uart/uart.cc
   uart/uart_backend.cc
+  timer/gp_timers.cc
+  uart/uart.cc
+  uart/uart_backend.cc
   profile/profiler.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)

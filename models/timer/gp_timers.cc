@@ -1,0 +1,297 @@
+// sc_spawn (one method per connected input) needs the dynamic processes.
+#define SC_INCLUDE_DYNAMIC_PROCESSES
+#include "orgsim/models/timer/gp_timers.h"
+
+#include <string>
+
+#include "orgsim/bf537.h"
+#include "orgsim/models/common/log.h"
+
+namespace orgsim::models {
+
+namespace {
+constexpr uint32_t kBase = TIMER0_CONFIG;
+constexpr uint32_t kErrOverflow = 1, kErrPeriod = 2, kErrWidth = 3;
+// Register names as data: TIMERn_CONFIG, _COUNTER, _PERIOD, _WIDTH.
+const char* const kNames[GpTimers::kTimers][4] = {
+    {"TIMER0_CONFIG", "TIMER0_COUNTER", "TIMER0_PERIOD", "TIMER0_WIDTH"},
+    {"TIMER1_CONFIG", "TIMER1_COUNTER", "TIMER1_PERIOD", "TIMER1_WIDTH"},
+    {"TIMER2_CONFIG", "TIMER2_COUNTER", "TIMER2_PERIOD", "TIMER2_WIDTH"},
+    {"TIMER3_CONFIG", "TIMER3_COUNTER", "TIMER3_PERIOD", "TIMER3_WIDTH"},
+    {"TIMER4_CONFIG", "TIMER4_COUNTER", "TIMER4_PERIOD", "TIMER4_WIDTH"},
+    {"TIMER5_CONFIG", "TIMER5_COUNTER", "TIMER5_PERIOD", "TIMER5_WIDTH"},
+    {"TIMER6_CONFIG", "TIMER6_COUNTER", "TIMER6_PERIOD", "TIMER6_WIDTH"},
+    {"TIMER7_CONFIG", "TIMER7_COUNTER", "TIMER7_PERIOD", "TIMER7_WIDTH"},
+};
+}  // namespace
+
+// Register map: ADSP-BF537 Hardware Reference, "General-Purpose Timers"
+// (CONFIG 16 bits with ERR_TYP b15:14 set by the timer; COUNTER read-only;
+// TIMER_ENABLE W1S and TIMER_DISABLE W1C over TIMEN7-0, both reading the
+// enables; TIMER_STATUS 32 bits: TIMIL and TOVF_ERR W1C, TRUN W1C stops the
+// timer at once). All reset to 0.
+GpTimers::GpTimers(sc_core::sc_module_name name, Clocks& clocks)
+    : Peripheral(name, kBase, 0x8C, clocks), pwm_out("pwm_out", kTimers) {
+  for (unsigned n = 0; n < kTimers; ++n) {
+    const uint32_t o = n * TIMER_STRIDE;
+    Timer& t = t_[n];
+    t.config = &regs_.add({kNames[n][0], o + TIMER_CONFIG, 2, 0, Access::ReadWrite, 0x03FF});
+    t.counter = &regs_.add({kNames[n][1], o + TIMER_COUNTER, 4, 0, Access::ReadOnly});
+    t.period = &regs_.add({kNames[n][2], o + TIMER_PERIOD, 4, 0});
+    t.width = &regs_.add({kNames[n][3], o + TIMER_WIDTH, 4, 0});
+    t.counter->on_read = [this, n] { return counter_at(n, now()); };
+  }
+  enable_ = &regs_.add({"TIMER_ENABLE", TIMER_ENABLE - kBase, 2, 0, Access::ReadWrite, 0x00FF});
+  Register& dis = regs_.add({"TIMER_DISABLE", TIMER_DISABLE - kBase, 2, 0});
+  status_ = &regs_.add({"TIMER_STATUS", TIMER_STATUS - kBase, 4, 0});
+  enable_->on_raw_write = [this](uint32_t v) {
+    for (unsigned n = 0; n < kTimers; ++n) {
+      if (v & (1u << n)) enable(n, now());
+    }
+  };
+  dis.on_read = [this] { return enable_->get(); };
+  dis.on_raw_write = [this](uint32_t v) {
+    for (unsigned n = 0; n < kTimers; ++n) {
+      if (v & (1u << n)) disable(n);
+    }
+  };
+  status_->on_raw_write = [this](uint32_t v) {
+    for (unsigned n = 0; n < kTimers; ++n) {
+      const uint32_t w1c = TIMER_STATUS_TIMIL(n) | TIMER_STATUS_TOVF(n);
+      status_->clear_bits(v & w1c);
+      if ((v & TIMER_STATUS_TRUN(n)) && t_[n].running) stop(n, true);
+      update_irq(n);
+    }
+  };
+  SC_METHOD(run);
+  for (Timer& t : t_) sensitive << t.event;
+  dont_initialize();
+}
+
+void GpTimers::connect_input(unsigned n, sc_core::sc_signal<bool>& signal) {
+  sc_core::sc_spawn_options opt;
+  opt.spawn_method();
+  opt.set_sensitivity(&signal.value_changed_event());
+  opt.dont_initialize();
+  sc_core::sc_signal<bool>* s = &signal;
+  sc_core::sc_spawn([this, n, s] { input_edge(n, s->read(), sc_core::sc_time_stamp()); },
+                    (std::string("tmr") + std::to_string(n) + "_in").c_str(), &opt);
+}
+
+void GpTimers::drive_input(unsigned n, bool level) { input_edge(n, level, now()); }
+
+uint64_t GpTimers::cycles(const sc_core::sc_time& from, const sc_core::sc_time& to) const {
+  if (to <= from) return 0;
+  return (to - from).value() / clocks_.sclk_period().value();
+}
+
+sc_core::sc_time GpTimers::align(const sc_core::sc_time& t) const {
+  const uint64_t p = clocks_.sclk_period().value();
+  const uint64_t v = (t.value() + p - 1) / p * p;
+  return sc_core::sc_time::from_value(v);
+}
+
+bool GpTimers::asserted_level(unsigned n) const { return (t_[n].mode & TIMER_PULSE_HI) != 0; }
+
+uint32_t GpTimers::counter_at(unsigned n, const sc_core::sc_time& at) const {
+  const Timer& t = t_[n];
+  if (!t.running) return t.counter->get();
+  switch (t.mode & TIMER_TMODE_MASK) {
+    case TMODE_PWM_OUT:
+      if (t.phase == Phase::Width || t.phase == Phase::Rest) {
+        return uint32_t(1 + cycles(t.period_start, at) % (t.cur_period ? t.cur_period : 1));
+      }
+      return t.counter->get();
+    case TMODE_WDTH_CAP: return t.seen_lead ? uint32_t(cycles(t.lead, at)) : 0;
+    case TMODE_EXT_CLK: return t.edges;
+  }
+  return t.counter->get();
+}
+
+void GpTimers::error(unsigned n, uint32_t err_typ) {
+  Timer& t = t_[n];
+  t.config->set((t.config->get() & ~TIMER_ERR_TYP_MASK) | err_typ << TIMER_ERR_TYP_SHIFT);
+  status_->set_bits(TIMER_STATUS_TOVF(n));
+  log_info(this, std::string(kNames[n][0]) + ": error type " + std::to_string(err_typ));
+}
+
+void GpTimers::interrupt(unsigned n) {
+  if (t_[n].mode & TIMER_IRQ_ENA) status_->set_bits(TIMER_STATUS_TIMIL(n));
+  update_irq(n);
+}
+
+void GpTimers::update_irq(unsigned n) {
+  const uint32_t s = status_->get();
+  irq[n].set((s & TIMER_STATUS_TIMIL(n)) ||
+             ((t_[n].mode & TIMER_IRQ_ENA) && (s & TIMER_STATUS_TOVF(n))));
+}
+
+void GpTimers::enable(unsigned n, const sc_core::sc_time& at) {
+  Timer& t = t_[n];
+  if (t.running) {
+    t.stop_requested = false;  // re-enabled before a pending PWM stop
+    enable_->set_bits(1u << n);
+    return;
+  }
+  t.mode = uint16_t(t.config->get());
+  const uint32_t mode = t.mode & TIMER_TMODE_MASK;
+  if (mode == 0) return;  // TMODE 00: reset state, the timer does nothing
+  const uint32_t period = t.period->get(), width = t.width->get();
+  if (mode == TMODE_PWM_OUT) {
+    const bool continuous = (t.mode & TIMER_PERIOD_CNT) != 0;
+    if (continuous && period < 2) return error(n, kErrPeriod), update_irq(n);
+    if ((continuous && (width == 0 || width >= period)) || (!continuous && width == 0)) {
+      return error(n, kErrWidth), update_irq(n);
+    }
+    t.cur_period = period;
+    t.cur_width = width;
+    t.phase = Phase::Start;
+    t.next = align(at);
+    t.stop_requested = false;
+    const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+    t.event.notify(t.next > stamp ? t.next - stamp : sc_core::SC_ZERO_TIME);
+  } else if (mode == TMODE_WDTH_CAP) {
+    t.seen_lead = false;
+  } else {  // EXT_CLK
+    if (period == 0) return error(n, kErrPeriod), update_irq(n);
+    t.edges = 0;
+  }
+  t.running = true;
+  enable_->set_bits(1u << n);
+  status_->set_bits(TIMER_STATUS_TRUN(n));
+}
+
+void GpTimers::disable(unsigned n) {
+  Timer& t = t_[n];
+  enable_->clear_bits(1u << n);
+  if (!t.running) return;
+  // PWM_OUT finishes the period (or the pulse) it is in; the other modes
+  // stop at once.
+  if ((t.mode & TIMER_TMODE_MASK) == TMODE_PWM_OUT) {
+    t.stop_requested = true;
+  } else {
+    stop(n, false);
+  }
+}
+
+void GpTimers::stop(unsigned n, bool clear_enable) {
+  Timer& t = t_[n];
+  t.counter->set(counter_at(n, now()));
+  t.running = false;
+  t.phase = Phase::Idle;
+  t.stop_requested = false;
+  status_->clear_bits(TIMER_STATUS_TRUN(n));
+  if (clear_enable) enable_->clear_bits(1u << n);
+  if (t.out) {
+    t.out = false;
+    t.event.notify(sc_core::SC_ZERO_TIME);  // run() drives the pin
+  }
+}
+
+void GpTimers::process(unsigned n) {
+  Timer& t = t_[n];
+  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  const bool hi = asserted_level(n);
+  while (t.running && t.phase != Phase::Idle && t.next <= stamp) {
+    switch (t.phase) {
+      case Phase::Start:
+        t.period_start = t.next;
+        t.out = hi;
+        t.phase = Phase::Width;
+        t.next = t.period_start + clocks_.sclks(t.cur_width);
+        break;
+      case Phase::Width:
+        t.out = !hi;
+        if (!(t.mode & TIMER_PERIOD_CNT)) {  // single pulse: done
+          interrupt(n);
+          stop(n, true);
+          t.out = false;
+          break;
+        }
+        t.phase = Phase::Rest;
+        t.next = t.period_start + clocks_.sclks(t.cur_period);
+        break;
+      case Phase::Rest: {
+        interrupt(n);
+        if (t.stop_requested) {
+          stop(n, false);
+          break;
+        }
+        // PERIOD and WIDTH written during a period take effect at the next.
+        const uint32_t period = t.period->get(), width = t.width->get();
+        if (period < 2 || width == 0 || width >= period) {
+          error(n, period < 2 ? kErrPeriod : kErrWidth);
+          stop(n, true);
+          break;
+        }
+        t.cur_period = period;
+        t.cur_width = width;
+        t.period_start = t.next;
+        t.out = hi;
+        t.phase = Phase::Width;
+        t.next = t.period_start + clocks_.sclks(t.cur_width);
+        break;
+      }
+      case Phase::Idle: break;
+    }
+  }
+  const bool pin = t.out && !(t.mode & TIMER_OUT_DIS);
+  if (pwm_out[n].read() != pin) pwm_out[n].write(pin);
+  if (t.running && t.phase != Phase::Idle) t.event.notify(t.next - stamp);
+  update_irq(n);
+}
+
+void GpTimers::run() {
+  for (unsigned n = 0; n < kTimers; ++n) process(n);
+}
+
+void GpTimers::input_edge(unsigned n, bool level, const sc_core::sc_time& at) {
+  Timer& t = t_[n];
+  if (level == t.in) return;
+  t.in = level;
+  if (!t.running) return;
+  const uint32_t mode = t.mode & TIMER_TMODE_MASK;
+  const bool leading = level == asserted_level(n);
+  if (mode == TMODE_WDTH_CAP) {
+    if (leading) {
+      if (t.seen_lead) {
+        const uint64_t c = cycles(t.lead, at);
+        if (c > 0xFFFFFFFFull) {
+          error(n, kErrOverflow);
+        } else {
+          t.period->set(uint32_t(c));
+          if (t.mode & TIMER_PERIOD_CNT) {
+            t.width->set(t.buffered_width);
+            interrupt(n);
+          }
+        }
+      }
+      t.lead = at;
+      t.seen_lead = true;
+    } else if (t.seen_lead) {
+      const uint32_t w = uint32_t(cycles(t.lead, at));
+      if (t.mode & TIMER_PERIOD_CNT) {
+        t.buffered_width = w;
+      } else {
+        t.width->set(w);
+        interrupt(n);
+      }
+    }
+  } else if (mode == TMODE_EXT_CLK && leading) {
+    if (++t.edges >= t.period->get()) {
+      t.edges = 0;
+      interrupt(n);
+    }
+  }
+  update_irq(n);
+}
+
+void GpTimers::reset() {
+  for (unsigned n = 0; n < kTimers; ++n) {
+    if (t_[n].running) stop(n, true);
+  }
+  Peripheral::reset();
+  for (unsigned n = 0; n < kTimers; ++n) update_irq(n);
+}
+
+}  // namespace orgsim::models
