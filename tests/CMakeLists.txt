@@ -27,6 +27,10 @@ if(ORGSIM_WITH_SYSTEMC)
     add_test(NAME models_${name} COMMAND models_${name})
     set_tests_properties(models_${name} PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endforeach()
+  # One platform module with the GNU simulator's conventions, for the GNU
+  # suite's tests that need platform devices (models_gnu_suite_mdma).
+  add_executable(models_platform_run models/platform_run.cc)
+  target_link_libraries(models_platform_run PRIVATE orgsim_models)
 endif()
 
 # Toolchain and bootstrap acceptance.
@@ -90,6 +94,19 @@ if(Python3_FOUND)
             --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite-judging
             --expected-failures ${CMAKE_CURRENT_SOURCE_DIR}/isa/gnu_suite/expected_failures.txt)
   set_tests_properties(isa_gnu_suite_judging PROPERTIES TIMEOUT 300)
+  # The suite's four memory-DMA tests need a DMA controller: on the SystemC
+  # platform (one Bf537Module with the DMA model) every one must pass. They
+  # stay in expected_failures.txt because isa_gnu_suite runs orgsim-run,
+  # which has no DMA.
+  if(ORGSIM_WITH_SYSTEMC)
+    add_test(NAME models_gnu_suite_mdma
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/isa/gnu_suite/run_suite.py
+              --sim "$<TARGET_FILE:models_platform_run>"
+              --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
+              --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite-platform
+              --jobs 2 --filter "^mdma-" --expect-min-pass 4)
+    set_tests_properties(models_gnu_suite_mdma PROPERTIES TIMEOUT 600)
+  endif()
 endif()
 
 # The cross-built smoke program on orgsim's own ISS, directly and through the

@@ -80,11 +80,10 @@
 #define TCNTL_TMREN 0x0002u
 #define TCNTL_TAUTORLD 0x0004u
 #define TCNTL_TINT 0x0008u
-/* SEQSTAT fields, SYSCFG bits */
+/* SEQSTAT fields */
 #define SEQSTAT_EXCAUSE_MASK 0x0000003Fu
 #define SEQSTAT_HWERRCAUSE_SHIFT 14
 #define SEQSTAT_HWERRCAUSE_MASK 0x0007C000u
-#define SYSCFG_CCEN 0x0002u
 
 /* ---- clocks and power (PLL/VR) ---------------------------------------- */
 #define PLL_CTL 0xFFC00000u
