@@ -208,9 +208,7 @@ void Core::finish(StopReason why, int code) {
   finished_ = true;
   stop_reason_ = why;
   exit_code_ = code;
-  if (in_run_) cpu_->request_stop();
-  finished_event_.notify(sc_core::SC_ZERO_TIME);
-  if (on_finish) on_finish();
+  poke();  // the run loop ends, syncs its local time and notifies finished_event_
 }
 
 void Core::hold() {
@@ -286,6 +284,8 @@ void Core::run_thread() {
     }
   }
   qk_.sync();
+  if (on_finish) on_finish();
+  finished_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
 }  // namespace orgsim::models

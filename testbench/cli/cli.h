@@ -24,5 +24,6 @@ std::string with_commas(uint64_t v);
 int cmd_bench(int argc, char** argv);         // bench_vision.cc
 int cmd_bench_vision(int argc, char** argv);  // bench_vision.cc
 int cmd_trace(int argc, char** argv);         // trace.cc
+int cmd_run_module(int argc, char** argv);    // run_module.cc: orgsim run --firmware
 
 }  // namespace orgsim::cli

@@ -23,10 +23,15 @@ constexpr const char* kUsage =
     "usage: orgsim <command> [options]\n"
     "\n"
     "commands:\n"
+    "  run --firmware FILE.elf [--until TIME] [--out DIR] [--quantum T]\n"
+    "      [--timing on|off] [--camera SOURCE] [--set KEY=VALUE]... [--list-properties]\n"
+    "                 run one BF537 module (core, memories, peripherals) on the\n"
+    "                 SystemC platform (`orgsim run --help`)\n"
     "  run [--environment virtual|operating] [--sandbox DIR] [--max-insns N]\n"
     "      [--trace FILE] [--timing on|off] [--stats] [--cpu-mhz MHZ]\n"
     "      [--caches auto|mmr|all|off] prog.elf [args...]\n"
-    "                 run a bfin-elf program on the simulated BF537 core\n"
+    "                 without --firmware: the bare instruction-set simulator\n"
+    "                 (orgsim-run)\n"
     "  demo [--bfin-dir DIR]\n"
     "                 the main job: the cross-compiled demo programs on the\n"
     "                 simulated core, with their output\n"
@@ -48,6 +53,13 @@ constexpr const char* kUsage =
     "(see `orgsim-run --help` and docs/isa.md).\n";
 
 int cmd_run(int argc, char** argv) {
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--") break;
+    if (a == "--firmware" || a.rfind("--firmware=", 0) == 0 || a == "--list-properties") {
+      return cmd_run_module(argc, argv);
+    }
+  }
   std::vector<std::string> args{orgsim_run_path()};
   for (int k = 0; k < argc; ++k) args.emplace_back(argv[k]);
   if (args.size() == 1) {
@@ -94,6 +106,10 @@ int cmd_demo(int argc, char** argv) {
 }
 
 }  // namespace
+
+// The platform runs inside this main(); libsystemc's own main() (which
+// would call sc_main) is not used, but the library refers to sc_main.
+extern "C" int sc_main(int, char**) { return 125; }
 
 int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||

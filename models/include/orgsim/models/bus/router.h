@@ -22,10 +22,19 @@ class Router : public sc_core::sc_module {
 
   explicit Router(sc_core::sc_module_name name);
 
-  // Binds the next initiator port to `socket`, serving [base, base + size).
+  // Serves [base, base + size) by `socket`; a socket may serve several
+  // ranges (it is bound once).
   template <typename Socket>
   void map(Socket& socket, uint64_t base, uint64_t size, const std::string& what) {
-    ranges_.push_back({base, size, unsigned(ranges_.size()), what});
+    for (const auto& [bound, port] : bound_) {
+      if (bound == static_cast<const void*>(&socket)) {
+        ranges_.push_back({base, size, port, what});
+        return;
+      }
+    }
+    const unsigned port = unsigned(bound_.size());
+    bound_.emplace_back(static_cast<const void*>(&socket), port);
+    ranges_.push_back({base, size, port, what});
     initiator.bind(socket);
   }
   // The name of the target serving addr, or "" (for diagnostics).
@@ -45,6 +54,7 @@ class Router : public sc_core::sc_module {
   void invalidate_direct_mem_ptr(int id, sc_dt::uint64 start, sc_dt::uint64 end);
 
   std::vector<Range> ranges_;
+  std::vector<std::pair<const void*, unsigned>> bound_;
   uint64_t unmapped_ = 0;
 };
 

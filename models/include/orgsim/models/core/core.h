@@ -58,7 +58,8 @@ class Core : public sc_core::sc_module {
   void add_dmi_region(uint32_t base, uint32_t size, bool writable, const std::string& what);
   // Called when the core enters IDLE (the PLL relocks then).
   std::function<void()> on_idle;
-  // Called once when the program ends (exit, fault, runaway).
+  // Called once when the program has ended (exit, fault), on the core's
+  // thread at the simulated time of the end.
   std::function<void()> on_finish;
 
   // --- state after the run ---------------------------------------------

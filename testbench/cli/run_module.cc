@@ -1,0 +1,368 @@
+// `orgsim run --firmware FILE.elf`: one BF537 module on the SystemC
+// platform (models/), with the console, the profile and a summary.
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "orgsim/isa/elf.h"
+#include "orgsim/isa/report.h"
+#include "orgsim/models/common/log.h"
+#include "orgsim/models/common/properties.h"
+#include "orgsim/models/module/bf537_module.h"
+#include "orgsim/models/profile/profiler.h"
+
+namespace orgsim::cli {
+namespace {
+
+using models::Bf537Module;
+using models::PropertyStore;
+
+constexpr const char* kRunUsage =
+    "usage: orgsim run --firmware FILE.elf [options] [-- program args]\n"
+    "\n"
+    "Runs one BF537 module on the SystemC platform.\n"
+    "  --firmware FILE.elf   the program (bare metal on the firmware runtime, or a\n"
+    "                        plain -msim program whose system calls the host serves)\n"
+    "  --environment auto|operating|virtual\n"
+    "                        auto: operating when the ELF links firmware/runtime\n"
+    "                        (symbol _orgsim_runtime_version), else virtual\n"
+    "  --until TIME          stop at this simulated time (e.g. 2s, 150ms)\n"
+    "  --out DIR             write usage.csv, console.txt, summary.json there\n"
+    "  --quantum TIME        temporal-decoupling quantum (module.core.quantum)\n"
+    "  --timing on|off       the cycle model (module.core.timing)\n"
+    "  --camera SOURCE       the camera's frame source (module.camera.source)\n"
+    "  --set KEY=VALUE       any model property; --list-properties shows them\n"
+    "  --list-properties     print every property with its value and exit\n"
+    "  --quiet               no summary on stderr\n"
+    "Without --firmware the arguments go to orgsim-run (the ISS alone).\n";
+
+volatile sig_atomic_t g_interrupted = 0;
+void on_sigint(int) { g_interrupted = 1; }
+
+struct RunOptions {
+  std::string firmware;
+  std::string environment = "auto";
+  std::string until;
+  std::string out_dir;
+  bool list_properties = false;
+  bool quiet = false;
+  std::vector<std::string> program_args;
+};
+
+bool parse(int argc, char** argv, RunOptions* o) {
+  PropertyStore& props = PropertyStore::global();
+  for (int k = 0; k < argc; ++k) {
+    std::string a = argv[k];
+    if (a == "--") {
+      for (++k; k < argc; ++k) o->program_args.emplace_back(argv[k]);
+      break;
+    }
+    std::string value;
+    const size_t eq = a.find('=');
+    const bool inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (inline_value) {
+      value = a.substr(eq + 1);
+      a = a.substr(0, eq);
+    }
+    auto need = [&]() {
+      if (inline_value) return true;
+      if (k + 1 >= argc) {
+        std::fprintf(stderr, "orgsim run: %s needs a value\n", a.c_str());
+        return false;
+      }
+      value = argv[++k];
+      return true;
+    };
+    if (a == "--firmware") {
+      if (!need()) return false;
+      o->firmware = value;
+    } else if (a == "--environment") {
+      if (!need()) return false;
+      if (value != "auto" && value != "operating" && value != "virtual") {
+        std::fprintf(stderr, "orgsim run: --environment takes auto, operating or virtual\n");
+        return false;
+      }
+      o->environment = value;
+    } else if (a == "--until") {
+      if (!need()) return false;
+      o->until = value;
+    } else if (a == "--out") {
+      if (!need()) return false;
+      o->out_dir = value;
+    } else if (a == "--quantum") {
+      if (!need()) return false;
+      props.set("module.core.quantum", value);
+    } else if (a == "--timing") {
+      if (!need()) return false;
+      props.set("module.core.timing", value);
+    } else if (a == "--camera") {
+      if (!need()) return false;
+      props.set("module.camera.source", value);
+    } else if (a == "--set") {
+      if (!need()) return false;
+      const size_t e = value.find('=');
+      if (e == std::string::npos || e == 0) {
+        std::fprintf(stderr, "orgsim run: --set takes KEY=VALUE, not '%s'\n", value.c_str());
+        return false;
+      }
+      props.set(value.substr(0, e), value.substr(e + 1));
+    } else if (a == "--list-properties") {
+      o->list_properties = true;
+    } else if (a == "--quiet") {
+      o->quiet = true;
+    } else if (a == "--help" || a == "-h") {
+      std::fputs(kRunUsage, stdout);
+      std::exit(0);
+    } else {
+      std::fprintf(stderr, "orgsim run: unknown option %s\n", a.c_str());
+      return false;
+    }
+  }
+  if (o->firmware.empty() && !o->list_properties) {
+    std::fprintf(stderr, "orgsim run: no --firmware given\n");
+    return false;
+  }
+  return true;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      r += '\\';
+      r += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      r += b;
+    } else {
+      r += c;
+    }
+  }
+  return r;
+}
+
+const char* stop_name(isa::StopReason r) {
+  switch (r) {
+    case isa::StopReason::None: return "running";
+    case isa::StopReason::Exited: return "exited";
+    case isa::StopReason::InsnLimit: return "instruction limit";
+    case isa::StopReason::Fault: return "fault";
+    case isa::StopReason::Breakpoint: return "breakpoint";
+    case isa::StopReason::Idle: return "idle";
+    case isa::StopReason::HostRequest: return "host request";
+    case isa::StopReason::Killed: return "killed";
+    case isa::StopReason::CycleLimit: return "cycle limit";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int cmd_run_module(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  // sc_stop()'s "simulation stopped by user" and other kernel notes.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  RunOptions opt;
+  if (!parse(argc, argv, &opt)) {
+    std::fputs(kRunUsage, stderr);
+    return isa::kExitUsage;
+  }
+  isa::ElfImage image;
+  if (!opt.firmware.empty()) {
+    std::string error;
+    if (!isa::read_elf_file(opt.firmware, &image, &error)) {
+      std::fprintf(stderr, "orgsim run: %s\n", error.c_str());
+      return isa::kExitLoad;
+    }
+  }
+  sc_core::sc_time until = sc_core::SC_ZERO_TIME;
+  if (!opt.until.empty()) {
+    try {
+      until = models::parse_time(opt.until);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "orgsim run: --until: %s\n", e.what());
+      return isa::kExitUsage;
+    }
+  }
+  if (!opt.out_dir.empty()) {
+    mkdir(opt.out_dir.c_str(), 0777);
+    struct stat st {};
+    if (stat(opt.out_dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+      std::fprintf(stderr, "orgsim run: cannot create the output folder %s\n", opt.out_dir.c_str());
+      return isa::kExitUsage;
+    }
+  }
+
+  std::unique_ptr<Bf537Module> module;
+  std::unique_ptr<models::Profiler> profiler;
+  try {
+    module = std::make_unique<Bf537Module>("module");
+    profiler = std::make_unique<models::Profiler>("profile", *module);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orgsim run: %s\n", e.what());
+    return isa::kExitUsage;
+  }
+  if (opt.list_properties) {
+    for (const models::PropertyInfo& p : PropertyStore::global().declared()) {
+      std::printf("%-36s %-16s %s\n", p.key.c_str(), p.value.c_str(), p.description.c_str());
+    }
+    return 0;
+  }
+  const std::vector<std::string> errors = PropertyStore::global().unused_errors();
+  if (!errors.empty()) {
+    for (const std::string& e : errors) std::fprintf(stderr, "orgsim run: %s\n", e.c_str());
+    return isa::kExitUsage;
+  }
+  bool virtual_env = opt.environment == "virtual";
+  if (opt.environment == "auto") {
+    uint32_t v = 0;
+    virtual_env = !image.lookup("_orgsim_runtime_version", &v);
+  }
+  std::vector<std::string> program_argv{opt.firmware};
+  for (const std::string& a : opt.program_args) program_argv.push_back(a);
+  try {
+    module->load_elf(image, virtual_env, program_argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orgsim run: %s: %s\n", opt.firmware.c_str(), e.what());
+    return isa::kExitLoad;
+  }
+  profiler->start();
+  // One module alone: its end is the end of the simulation.
+  module->core.on_finish = [] { sc_core::sc_stop(); };
+
+  signal(SIGINT, on_sigint);
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto last_progress = wall0;
+  const bool progress = isatty(STDERR_FILENO) && !opt.quiet;
+  // Slices of simulated time: SIGINT and --until are looked at between them.
+  const sc_core::sc_time slice(1, sc_core::SC_MS);
+  bool starved = false;
+  std::string failure;
+  try {
+    while (!module->core.finished() && !g_interrupted) {
+      sc_core::sc_time step = slice;
+      if (until != sc_core::SC_ZERO_TIME) {
+        if (sc_core::sc_time_stamp() >= until) break;
+        if (until - sc_core::sc_time_stamp() < step) step = until - sc_core::sc_time_stamp();
+      }
+      sc_core::sc_start(step);
+      if (module->core.finished()) break;
+      if (!sc_core::sc_pending_activity()) {
+        starved = true;
+        break;
+      }
+      if (progress) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_progress >= std::chrono::seconds(1)) {
+          last_progress = now;
+          const double wall = std::chrono::duration<double>(now - wall0).count();
+          const double sim = sc_core::sc_time_stamp().to_seconds();
+          std::fprintf(stderr, "\r[orgsim] simulated %.3f s, %.3f sim-s/s, %.1f MIPS   ", sim,
+                       sim / wall, double(module->core.cpu().stats().instructions) / wall / 1e6);
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  if (progress) std::fprintf(stderr, "\r%*s\r", 72, "");
+  std::fflush(stdout);
+  profiler->flush();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  isa::Cpu& cpu = module->core.cpu();
+  const double sim_s = sc_core::sc_time_stamp().to_seconds();
+  const models::CoreUsage usage = module->core.usage();
+  const uint64_t total = usage.busy_cycles + usage.idle_cycles;
+  const double usage_pct = total ? 100.0 * double(usage.busy_cycles) / double(total) : 0.0;
+  const double mips = wall > 0 ? double(cpu.stats().instructions) / wall / 1e6 : 0.0;
+
+  int status = 0;
+  std::string end;
+  auto report_fault = [&](const std::string& what, uint32_t pc) {
+    const std::string where = isa::describe_address(image, pc);
+    std::fprintf(stderr, "orgsim run: %s at PC 0x%08x%s%s%s\n", what.c_str(), pc,
+                 where.empty() ? "" : " <", where.c_str(), where.empty() ? "" : ">");
+    std::fprintf(stderr, "  insn: %s\n", module->core.describe_pc(pc).c_str());
+    std::fputs(module->core.register_dump().c_str(), stderr);
+  };
+  if (!failure.empty()) {
+    std::fprintf(stderr, "orgsim run: simulation error: %s\n", failure.c_str());
+    report_fault("stopped", cpu.pc());
+    status = isa::kExitTrap;
+    end = "error";
+  } else if (module->core.finished()) {
+    const isa::StopReason r = module->core.stop_reason();
+    end = stop_name(r);
+    switch (r) {
+      case isa::StopReason::Exited: status = module->core.exit_code() & 0xFF; break;
+      case isa::StopReason::Killed:
+        std::fprintf(stderr, "orgsim run: %s\n", cpu.stop_message().c_str());
+        status = module->core.exit_code();
+        break;
+      case isa::StopReason::Fault:
+        report_fault(cpu.stop_message(), cpu.fault_pc());
+        status = isa::fault_exit_code(cpu.fault_excause());
+        break;
+      default:
+        report_fault(stop_name(r), cpu.pc());
+        status = isa::kExitTrap;
+        break;
+    }
+  } else if (starved) {
+    end = "idle forever";
+    report_fault("IDLE with nothing that can wake the core", cpu.pc());
+    status = isa::kExitIdle;
+  } else if (g_interrupted) {
+    end = "interrupted";
+    std::fprintf(stderr, "orgsim run: interrupted at %.6f s simulated\n", sim_s);
+    status = 130;
+  } else {
+    end = "time limit";
+  }
+
+  if (!opt.out_dir.empty()) {
+    if (std::FILE* f = std::fopen((opt.out_dir + "/usage.csv").c_str(), "w")) {
+      models::Profiler::write_csv_header(f);
+      profiler->write_csv(f, "module");
+      std::fclose(f);
+    }
+    if (std::FILE* f = std::fopen((opt.out_dir + "/summary.json").c_str(), "w")) {
+      std::fprintf(f,
+                   "{\n  \"firmware\": \"%s\",\n  \"end\": \"%s\",\n  \"exit_status\": %d,\n"
+                   "  \"simulated_seconds\": %.9f,\n  \"wall_seconds\": %.3f,\n"
+                   "  \"instructions\": %" PRIu64 ",\n  \"cycles\": %" PRIu64
+                   ",\n  \"busy_cycles\": %" PRIu64 ",\n  \"idle_cycles\": %" PRIu64
+                   ",\n  \"processor_usage_percent\": %.3f,\n  \"cclk_hz\": %.0f,\n"
+                   "  \"sclk_hz\": %.0f,\n  \"markers\": %zu\n}\n",
+                   json_escape(opt.firmware).c_str(), end.c_str(), status, sim_s, wall,
+                   cpu.stats().instructions, cpu.stats().cycles, usage.busy_cycles,
+                   usage.idle_cycles, usage_pct, module->clocks.cclk_hz(), module->clocks.sclk_hz(),
+                   module->simctl.markers().size());
+      std::fclose(f);
+    }
+  }
+  if (!opt.quiet) {
+    std::fprintf(stderr,
+                 "orgsim run: %s; simulated %.6f s in %.2f s wall, %s instructions, %.1f MIPS, "
+                 "processor usage %.1f %%\n",
+                 end.c_str(), sim_s, wall, with_commas(cpu.stats().instructions).c_str(), mips,
+                 usage_pct);
+  }
+  return status;
+}
+
+}  // namespace orgsim::cli
