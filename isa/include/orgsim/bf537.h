@@ -415,6 +415,18 @@
 #define PPI_DLEN_SHIFT 11
 #define PPI_POLC 0x4000u
 #define PPI_POLS 0x8000u
+#define PPI_XFR_TYPE_MASK 0x000Cu
+#define PPI_PORT_CFG_MASK 0x0030u
+#define PPI_DLEN_MASK 0x3800u
+/* PPI_STATUS (write 1 to clear on BF537) */
+#define PPI_LT_ERR_OVR 0x0100u
+#define PPI_LT_ERR_UNDR 0x0200u
+#define PPI_FLD 0x0400u
+#define PPI_FT_ERR 0x0800u
+#define PPI_OVR 0x1000u
+#define PPI_UNDR 0x2000u
+#define PPI_ERR_DET 0x4000u
+#define PPI_ERR_NCOR 0x8000u
 
 /* ---- TWI -------------------------------------------------------------- */
 #define TWI_CLKDIV 0xFFC01400u
@@ -466,6 +478,13 @@
 #define TWI_XMTSTAT_MASK 0x0003u /* TWI_FIFO_STAT: 0 empty, 1 one byte, 3 full */
 #define TWI_RCVSTAT_MASK 0x000Cu
 #define TWI_RCVSTAT_SHIFT 2
+#define TWI_BASE 0xFFC01400u
+#define TWI_SDAOVR 0x4000u /* TWI_MASTER_CTL */
+#define TWI_SCLOVR 0x8000u
+#define TWI_SDASEN 0x0040u /* TWI_MASTER_STAT */
+#define TWI_SCLSEN 0x0080u
+#define TWI_XMTINTLEN 0x0004u /* TWI_FIFO_CTL */
+#define TWI_RCVINTLEN 0x0008u
 
 /* ---- EMAC ------------------------------------------------------------- */
 #define EMAC_BASE 0xFFC03000u
