@@ -36,6 +36,14 @@ target_link_options(vision_bench.elf PRIVATE -nostartfiles -nostdlib -T ${ORGSIM
 target_link_libraries(vision_bench.elf PRIVATE orgsim_vision c gcc)
 set_target_properties(vision_bench.elf PROPERTIES LINK_DEPENDS ${ORGSIM_VB_DIR}/vision_bench.ld)
 
+# The bare-metal runtime for the modelled board (firmware/runtime,
+# docs/firmware.md) and its examples, each run by a CTest through `orgsim
+# run --firmware` (tests/firmware).
+add_subdirectory(runtime)
+foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_capture)
+  orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
+endforeach()
+
 # orgsim_fastfp (firmware/lib/fastfp) before the ladder, whose step 2 links it.
 add_subdirectory(lib/fastfp)
 
