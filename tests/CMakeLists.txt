@@ -105,7 +105,8 @@ if(Python3_FOUND)
               --toolchain-dir ${ORGSIM_TOOLCHAIN_DIR}
               --build-dir ${CMAKE_CURRENT_BINARY_DIR}/gnu-suite-platform
               --jobs 2 --filter "^mdma-" --expect-min-pass 4)
-    set_tests_properties(models_gnu_suite_mdma PROPERTIES TIMEOUT 600)
+    set_tests_properties(models_gnu_suite_mdma PROPERTIES TIMEOUT 600
+                         ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endif()
 endif()
 
