@@ -28,25 +28,15 @@ add_library(orgsim_models STATIC
   emac/ethernet_port.cc
   emac/phy.cc
   emac/emac.cc
-  twi/twi.cc
-  camera/frame_source.cc
-  camera/yuv422.cc
-  camera/ov_sensor.cc
-  ppi/ppi.cc
+  dma/dma.cc
   module/bf537_module.cc
   uart/uart.cc
   uart/uart_backend.cc
   timer/gp_timers.cc
-  uart/uart.cc
-  uart/uart_backend.cc
   profile/profiler.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)
-# Camera frame sources: image files and videos read with OpenCV.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-target_include_directories(orgsim_models PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(orgsim_models PRIVATE ${OpenCV_LIBS})
 # Camera frame sources: image files and videos read with OpenCV.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 target_include_directories(orgsim_models PRIVATE ${OpenCV_INCLUDE_DIRS})
