@@ -265,6 +265,7 @@ struct Bench : sc_module {
   }
 
   void run() {
+    bus_rules();
     mdio();
     loopback();
     filters();
@@ -272,6 +273,29 @@ struct Bench : sc_module {
     wire_timing();
     equal_times();
     finished = true;
+  }
+
+  // --- bus rules: 32-bit registers, holes, read-only status -----------------
+  void bus_rules() {
+    Bus& bus = a.bus;
+    tlm::tlm_response_status st;
+    bus.access(EMAC_OPMODE, 0, false, 2, &st);
+    EXPECT_EQ(st, tlm::TLM_BURST_ERROR_RESPONSE) << "16-bit access to a 32-bit register";
+    bus.access(EMAC_BASE + 0x28, 0, false, 4, &st);
+    EXPECT_EQ(st, tlm::TLM_ADDRESS_ERROR_RESPONSE) << "hole between VLAN2 and WKUP_CTL";
+    bus.access(EMAC_BASE + 0x160, 0, true, 4, &st);
+    EXPECT_EQ(st, tlm::TLM_ADDRESS_ERROR_RESPONSE) << "hole after the RX counters";
+    EXPECT_EQ(bus.r(EMAC_ADDRLO), 0xFFFFFFFFu);
+    EXPECT_EQ(bus.r(EMAC_ADDRHI), 0xFFFFu);
+    EXPECT_EQ(bus.r(EMAC_VLAN1), 0xFFFFu);
+    EXPECT_EQ(bus.r(EMAC_MMC_CTL), uint32_t(EMAC_MMC_CROLL | EMAC_MMC_MMCE));
+    bus.w(EMAC_RX_STAT, 0xFFFFFFFF);
+    EXPECT_EQ(bus.r(EMAC_RX_STAT), 0u) << "read-only";
+    bus.w(EMAC_RXC_OK, 5);
+    EXPECT_EQ(bus.r(EMAC_RXC_OK), 0u) << "counters are read-only";
+    bus.w(EMAC_OPMODE, 0xFFFFFFFF);
+    EXPECT_EQ(bus.r(EMAC_OPMODE), 0x1FFF1FF3u) << "reserved bits read 0";
+    bus.w(EMAC_OPMODE, 0);
   }
 
   // --- MDIO: PHY ID and link status, STABUSY for exactly 64 MDC periods ---
