@@ -30,6 +30,9 @@ add_library(orgsim_models STATIC
   emac/emac.cc
   dma/dma.cc
   module/bf537_module.cc
+  wdog/watchdog.cc
+  rtc/rtc.cc
+  gpio/gpio.cc
   uart/uart.cc
   uart/uart_backend.cc
   timer/gp_timers.cc

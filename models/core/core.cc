@@ -157,7 +157,17 @@ void Core::poke() {
   wake_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
+void Core::raise_nmi() {
+  nmi_pending_ = true;
+  woken_ = true;
+  poke();
+}
+
 void Core::apply_interrupts() {
+  if (nmi_pending_) {
+    nmi_pending_ = false;
+    cpu_->raise_interrupt(2);  // IVG 2: NMI
+  }
   if (!sic_) return;
   const uint32_t levels = sic_->ivg_levels();
   isa::Cpu& cpu = *cpu_;

@@ -4,6 +4,7 @@
 
 #include "orgsim/bf537.h"
 #include "orgsim/isa/memory.h"
+#include "orgsim/models/common/log.h"
 
 namespace orgsim::models {
 
@@ -27,9 +28,20 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       sic("sic", clocks),
       pll("pll", clocks),
       simctl("simctl", clocks),
+      uart0("uart0", UART0_BASE, clocks, "stdout"),
+      uart1("uart1", UART1_BASE, clocks, "none"),
+      timers("timers", clocks),
+      gpio_f("gpio_f", 'F', PORTFIO_BASE, clocks),
+      gpio_g("gpio_g", 'G', PORTGIO_BASE, clocks),
+      gpio_h("gpio_h", 'H', PORTHIO_BASE, clocks),
+      port_control("port_control", clocks, gpio_f, gpio_g, gpio_h),
+      rtc("rtc", clocks),
+      wdog("wdog", clocks),
       dma("dma", clocks),
       boot_preset_(this, "boot_preset", true,
-                   "ELF loading programs PLL and SDRAM as the boot loader would") {
+                   "ELF loading programs PLL and SDRAM as the boot loader would"),
+      flash_page_pin_(this, "flash_page_pin", std::string("PF4"),
+                      "GPIO selecting the flash's upper 2 MB (CM-BF537E: PF4)") {
   core.socket.bind(bus.target);
   bus.map(l1_data_a.socket, BF537_L1_DATA_A, BF537_L1_DATA_SIZE, "L1 data bank A");
   bus.map(l1_data_b.socket, BF537_L1_DATA_B, BF537_L1_DATA_SIZE, "L1 data bank B");
@@ -76,6 +88,7 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
     return s;
   };
   simctl.on_exit = [this](int code) { core.finish(isa::StopReason::Exited, code); };
+  wire_system_peripherals();
   // DMA: its registers on the peripheral bus, its traffic through the same
   // router as the core's (L1 RAMs, EBIU), its interrupts to the SIC.
   bus.map(dma.socket, dma.base(), dma.size(), dma.name());
@@ -96,6 +109,59 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
 }
 
 Bf537Module::~Bf537Module() = default;
+
+// UARTs, GP timers, GPIO with the port control block, RTC and watchdog
+// (docs/platform.md). SIC inputs and their shared lines per the Hardware
+// Reference's peripheral interrupt table (as Linux's mach-bf537 irq.h and
+// the GNU simulator's bf537 port wiring): port F interrupt B shares the
+// watchdog's input 31, port G interrupt A port F's input 27, port H the MAC
+// inputs 17/18 (the DMA channels use sources 8 and up there); the UARTs'
+// line status goes to the peripheral error input 2.
+void Bf537Module::wire_system_peripherals() {
+  for (Peripheral* p : std::initializer_list<Peripheral*>{
+           &uart0, &uart1, &timers, &gpio_f, &gpio_g, &gpio_h, &port_control, &rtc, &wdog}) {
+    bus.map(p->socket, p->base(), p->size(), p->name());
+  }
+  constexpr unsigned kUart0StatusSource = 5, kUart1StatusSource = 6;
+  uart0.rx_irq.connect(&sic, IRQ_UART0_RX);
+  uart0.tx_irq.connect(&sic, IRQ_UART0_TX);
+  uart0.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, kUart0StatusSource);
+  uart1.rx_irq.connect(&sic, IRQ_UART1_RX);
+  uart1.tx_irq.connect(&sic, IRQ_UART1_TX);
+  uart1.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, kUart1StatusSource);
+  for (unsigned n = 0; n < GpTimers::kTimers; ++n) timers.irq[n].connect(&sic, IRQ_TIMER0 + n);
+  gpio_f.irq_a.connect(&sic, IRQ_PORTFG_A, 0);
+  gpio_g.irq_a.connect(&sic, IRQ_PORTFG_A, 1);
+  gpio_f.irq_b.connect(&sic, IRQ_WATCHDOG, 1);
+  gpio_g.irq_b.connect(&sic, IRQ_PORTG_B, 0);
+  gpio_h.irq_a.connect(&sic, IRQ_MAC_RX, 1);
+  gpio_h.irq_b.connect(&sic, IRQ_MAC_TX, 1);
+  rtc.irq.connect(&sic, IRQ_RTC);
+  wdog.irq.connect(&sic, IRQ_WATCHDOG, 0);
+  wdog.on_nmi = [this] { core.raise_nmi(); };
+  wdog.on_reset = [this] {
+    // A core reset would restart the boot ROM, which is not modelled: the
+    // run ends here, with the reason in the log.
+    log(LogLevel::Error, this, "watchdog reset at PC " + hex32(core.cpu().pc()) +
+                                   ": the run ends (reset through the boot ROM is not modelled)");
+    core.finish(isa::StopReason::HostRequest, kWatchdogResetExit);
+  };
+  // The flash page GPIO: high selects the upper 2 MB half of the 4 MB flash
+  // in the 2 MB window at 0x20000000 (Linux's cm_bf537e.c: "gpio-addr-flash"
+  // on GPIO_PF4); the core re-fetches its DMI pointers to the flash.
+  char port = 'F';
+  unsigned pin = 4;
+  try {
+    parse_gpio_pin(flash_page_pin_.get(), &port, &pin);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(flash_page_pin_.key() + ": " + e.what());
+  }
+  GpioPort& page = port == 'F' ? gpio_f : port == 'G' ? gpio_g : gpio_h;
+  page.add_output_listener([this, pin](unsigned p, bool level) {
+    if (p == pin) ebiu.set_flash_upper_half(level);
+  });
+  ebiu.on_flash_window_change = [this] { core.invalidate_dmi(); };
+}
 
 uint8_t* Bf537Module::host_pointer(uint32_t addr, uint32_t len) {
   for (Ram* r : {&l1_data_a, &l1_data_b, &l1_code, &l1_code_cache, &scratch, &boot_rom}) {

@@ -80,6 +80,12 @@ class Core : public sc_core::sc_module {
   // Ask for the core's attention at the next bundle boundary (a change the
   // run loop must see soon, e.g. a debugger's request).
   void poke();
+  // The memory behind a DMI region moved (the flash half a GPIO selects):
+  // the core re-fetches its DMI pointers at the next bundle boundary.
+  void invalidate_dmi() { invalidate_direct_mem_ptr(0, ~sc_dt::uint64(0)); }
+  // A non-maskable interrupt (the watchdog's NMI event): IVG 2 is raised at
+  // the next bundle boundary, waking the core from IDLE.
+  void raise_nmi();
   // Called, on the core's thread, when the core stops for a debugger reason
   // (breakpoint, step done, hold); the callee may block in wait().
   std::function<void(isa::StopReason)> on_debug_stop;
@@ -137,6 +143,7 @@ class Core : public sc_core::sc_module {
   CoreUsage usage_;
   uint64_t idle_remainder_ps_ = 0;
   uint64_t mmr_errors_ = 0;
+  bool nmi_pending_ = false;
 };
 
 }  // namespace orgsim::models

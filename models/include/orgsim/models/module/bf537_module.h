@@ -21,8 +21,13 @@
 #include "orgsim/models/ctl/sim_control.h"
 #include "orgsim/models/dma/dma.h"
 #include "orgsim/models/ebiu/ebiu.h"
+#include "orgsim/models/gpio/gpio.h"
 #include "orgsim/models/pll/pll.h"
+#include "orgsim/models/rtc/rtc.h"
 #include "orgsim/models/sic/sic.h"
+#include "orgsim/models/timer/gp_timers.h"
+#include "orgsim/models/uart/uart.h"
+#include "orgsim/models/wdog/watchdog.h"
 
 namespace orgsim::models {
 
@@ -54,10 +59,20 @@ class Bf537Module : public sc_core::sc_module {
   Sic sic;
   Pll pll;
   SimControl simctl;
+  // Exit status of a run the watchdog ended with its reset event.
+  static constexpr int kWatchdogResetExit = 3;
+  Uart uart0, uart1;
+  GpTimers timers;
+  GpioPort gpio_f, gpio_g, gpio_h;
+  PortControl port_control;
+  Rtc rtc;
+  Watchdog wdog;
   DmaController dma;
 
  private:
   Property<bool> boot_preset_;
+  Property<std::string> flash_page_pin_;
+  void wire_system_peripherals();
   std::unique_ptr<isa::ElfImage> elf_;
   std::unique_ptr<isa::HostSyscalls> syscalls_;
 };
