@@ -19,6 +19,11 @@ program reports. For the C benchmark it derives the count from the run's
 instruction trace (class TraceRules). Every run's --stats must add up:
 issue (one per bundle) + stall cycles = cycles.
 
+That replay checks the model's logic against the rules, but it reads the same
+constants as the model: a wrong stall or branch cost moves both. So the counts
+that a public source fixes are also asserted as literals (PINNED, each with its
+source; docs/timing.md "Pinned figures" must list the same numbers).
+
 Usage: run_calibration.py --sim ORGSIM_RUN --build-dir DIR [--toolchain DIR]
                           [--bench NAME ...] [--list] [--markdown]
 Exit status 0 when every check of the selected benchmarks passes.
@@ -762,6 +767,121 @@ BENCHMARKS = {
 
 
 # ------------------------------------------------------------------------------------------
+# Public figures as literals (docs/timing.md, "Pinned figures"). The checks above derive each
+# count from the model's own constants, so a wrong constant moves the expectation and the
+# model together; these do not. Each is the count a benchmark must give by the documented
+# source, whatever timing_params.h says: name -> (cycles, source key of docs/timing.md).
+# The table in docs/timing.md must list the same names and numbers (checked below).
+
+PINNED = {
+    # Data hazards: GCC bfin_adjust_cost (Dreg -> address register +4, load -> address
+    # register +3, one cycle hidden per instruction in between), load latency 1.
+    "load_use.chain_preg": (29, "GCC"),
+    "load_use.chain_dreg": (16, "GCC"),
+    "load_use.move_d0": (6, "GCC"),
+    "load_use.move_d1": (6, "GCC"),
+    "load_use.move_d2": (6, "GCC"),
+    "load_use.move_d3": (6, "GCC"),
+    "load_use.move_d4": (6, "GCC"),
+    "load_use.move_d5": (7, "GCC"),
+    "load_use.load_d0": (5, "GCC"),
+    "load_use.load_d1": (5, "GCC"),
+    "load_use.load_d2": (5, "GCC"),
+    "load_use.load_d3": (5, "GCC"),
+    "load_use.load_d4": (6, "GCC"),
+    "load_use.dag": (5, "GCC"),
+    "load_use.ireg": (6, "GCC"),
+    # Program flow: PRM "Branch Prediction" (0 / 8 / 4 / 8 extra, unconditional 4 + 1),
+    # PRM "Hardware Loops" (zero overhead).
+    "branch.fwd_nt_nobp": (31, "PRM"),
+    "branch.fwd_nt_bp": (111, "PRM"),
+    "branch.fwd_t_nobp": (101, "PRM"),
+    "branch.fwd_t_bp": (61, "PRM"),
+    "branch.jump": (5, "PRM"),
+    "branch.call_rts": (10, "PRM"),
+    "hwloop.loop3": (61, "PRM"),
+    "hwloop.loop1": (21, "PRM"),
+    "hwloop.nested": (49, "PRM"),
+    # Multi-cycle instructions: EE-197 / EE-171 (push/pop multiple n cycles), GCC
+    # workaround_rts_anomaly (32-bit multiply 5, LINK 4, UNLINK 3), GNU sim (CSYNC/SSYNC 10,
+    # STI 3, TESTSET 2), EE-197 (everything else single-cycle).
+    "pushpop.push_1_R77": (1, "EE-197"),
+    "pushpop.pop_1_R77": (1, "EE-197"),
+    "pushpop.push_2_R76": (2, "EE-197"),
+    "pushpop.pop_2_R76": (2, "EE-197"),
+    "pushpop.push_2_P54": (2, "EE-197"),
+    "pushpop.pop_2_P54": (2, "EE-197"),
+    "pushpop.push_4_R74": (4, "EE-197"),
+    "pushpop.pop_4_R74": (4, "EE-197"),
+    "pushpop.push_6_P50": (6, "EE-197"),
+    "pushpop.pop_6_P50": (6, "EE-197"),
+    "pushpop.push_8_R70": (8, "EE-197"),
+    "pushpop.pop_8_R70": (8, "EE-197"),
+    "pushpop.push_6_R75_P53": (6, "EE-197"),
+    "pushpop.pop_6_R75_P53": (6, "EE-197"),
+    "pushpop.push_14_R70_P50": (14, "EE-197"),
+    "pushpop.pop_14_R70_P50": (14, "EE-197"),
+    "pushpop.push_1": (1, "EE-197"),
+    "pushpop.pop_1": (1, "EE-197"),
+    "pushpop.link": (4, "GCC"),
+    "pushpop.unlink": (3, "GCC"),
+    "multicycle.mul32": (5, "GCC"),
+    "multicycle.csync": (10, "GNU sim"),
+    "multicycle.ssync": (10, "GNU sim"),
+    "multicycle.cli_sti": (4, "GNU sim"),
+    "multicycle.testset": (2, "GNU sim"),
+    "multicycle.divs_divq": (2, "EE-197"),
+    "multicycle.parallel": (1, "PRM"),
+    # Kernels with a published count.
+    "conv3x3.per_pair": (9, "VSD 2005"),
+    "conv3x3.row64": (291, "VSD 2005"),
+    "dot_l1.bank_b": (53, "Rowe"),
+    "dot_l1.other_subbank": (53, "Rowe"),
+    # L1 sub-bank conflict: PRM ch. 6 (same sub-bank serialised), one cycle per bundle as in
+    # Rowe's 103 for the cached case (3 + 50 x 2).
+    "dot_l1.same_subbank": (103, "PRM, Rowe"),
+    "dot_sdram.cached_hot": (103, "Rowe"),
+}
+
+PINNED_DOC = os.path.join("docs", "timing.md")
+
+
+def pinned_in_doc(source_dir):
+    """name -> cycles from the table of docs/timing.md "Pinned figures":
+    | `name` | cycles | source | ... |"""
+    out = {}
+    path = os.path.join(source_dir, PINNED_DOC)
+    if not os.path.exists(path):
+        return None
+    section = False
+    for line in open(path):
+        if line.startswith("#"):
+            section = line.strip().lstrip("#").strip().startswith("Pinned figures")
+            continue
+        m = re.match(r"^\| `([\w.]+)` \| (\d+) \|", line)
+        if section and m:
+            out[m.group(1)] = int(m.group(2))
+    return out
+
+
+def pinned_rows(name, rows, doc):
+    """A literal check for every pinned row of benchmark `name`; a pinned name the benchmark
+    did not produce, or a docs/timing.md entry that disagrees, is a failure."""
+    by_name = {r.name: r for r in rows}
+    out = []
+    for key, (cycles, source) in PINNED.items():
+        if key.split(".")[0] != name:
+            continue
+        r = by_name.get(key)
+        out.append(Row(key + ".pinned", "literal, %s (docs/timing.md \"Pinned figures\")" % source,
+                       cycles, r.measured if r else "no such check"))
+        if doc is not None and doc.get(key) != cycles:
+            out.append(Row(key + ".doc", "docs/timing.md \"Pinned figures\" lists it", cycles,
+                           doc.get(key, "missing")))
+    return out
+
+
+# ------------------------------------------------------------------------------------------
 # Build and run.
 
 
@@ -843,7 +963,7 @@ def run_benchmark(args, P, M, name):
         rows += globals()[check.split(":")[1]](P, results, M)
     else:
         rows += check(P, results)
-    return rows
+    return rows + pinned_rows(name, rows, pinned_in_doc(args.source_dir))
 
 
 def main(argv=None):
@@ -891,7 +1011,7 @@ def main(argv=None):
         print("| benchmark | rule | expected | measured | public figure |")
         print("|---|---|---|---|---|")
         for r in all_rows:
-            if r.name.endswith((".stats", ".empty", "_value", ".dcache")) or \
+            if r.name.endswith((".stats", ".empty", "_value", ".dcache", ".pinned", ".doc")) or \
                     r.name.startswith("conv3x3.") and r.name[8:] in ("sum", "first", "last"):
                 continue
             print("| %s | %s | %s | %s | %s |" % (r.name, r.rule, r.expected, r.measured,
