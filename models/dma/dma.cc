@@ -418,12 +418,35 @@ void DmaController::advance(Channel& c, uint32_t n, sc_time& t) {
   }
   // The work unit is done: its data is in memory at t.
   c.curr_addr->set(c.curr_addr->get() + uint32_t(int32_t(n) * xmod));
+  end_work_unit(c, t);
+}
+
+void DmaController::end_work_unit(Channel& c, sc_time& t) {
+  const uint32_t cfg = c.config->get();
+  const bool two_d = cfg & DMA2D;
+  const bool row_irq = (cfg & DI_EN) && two_d && (cfg & DI_SEL);
+  c.x_left = 0;
   c.curr_x->set(0);
   if (two_d) c.curr_y->set(0);
   c.active = false;
+  // With DI_SEL the last row's end has raised it already.
   if ((cfg & DI_EN) && !row_irq) set_status_at(c, t, DMA_DONE, 0, false);
   for (auto& fn : c.done_listeners) fn(t);
   next_work_unit(c, t);
+}
+
+bool DmaController::peripheral_end_work_unit(unsigned pmap, const sc_time& at) {
+  Channel* c = by_pmap(pmap);
+  if (!c || !c->active) return false;
+  sc_time t = std::max({at, sc_core::sc_time_stamp(), c->busy_until});
+  const uint32_t cfg = c->config->get();
+  // A unit ended by the peripheral mid-row still counts as its last row.
+  if ((cfg & DI_EN) && (cfg & DMA2D) && (cfg & DI_SEL) && c->x_left > 0) {
+    set_status_at(*c, t, DMA_DONE, 0, false);
+  }
+  end_work_unit(*c, t);
+  c->busy_until = t;
+  return true;
 }
 
 // ---- memory traffic ----------------------------------------------------------

@@ -140,6 +140,7 @@ struct Bench : sc_module {
   void descriptor_lists();
   void autobuffer();
   void ppi_receive();
+  void peripheral_ends_unit();
   void errors();
   void l1_instruction();
   void sdram_to_l1_timing();
@@ -407,6 +408,37 @@ void Bench::ppi_receive() {
   clear_status(0);
 }
 
+void Bench::peripheral_ends_unit() {
+  // As the EMAC drives DMA1: X_COUNT 0, X_MODIFY 4, two large descriptors
+  // of NDSIZE 5 (NDP, SA, CONFIG) per frame; the peripheral ends each unit
+  // (frame, then status word).
+  const uint32_t da = kL1A + 0xE00, db = kL1A + 0xE20, frame = kL1B + 0xE00, status = kL1B + 0xF00;
+  const uint16_t a[5] = {uint16_t(db), uint16_t(db >> 16), uint16_t(frame), uint16_t(frame >> 16),
+                         DMAEN | WNR | WDSIZE_32 | FLOW_LARGE | (5 << NDSIZE_SHIFT)};
+  const uint16_t b[5] = {0, 0, uint16_t(status), uint16_t(status >> 16),
+                         DMAEN | WNR | WDSIZE_32 | DI_EN};
+  std::memcpy(host(da), a, sizeof a);
+  std::memcpy(host(db), b, sizeof b);
+  clear_status(1);
+  w16(reg(1, DMA_X_COUNT), 0);
+  w16(reg(1, DMA_X_MODIFY), 4);
+  w32(reg(1, DMA_NEXT_DESC_PTR), da);
+  w16(reg(1, DMA_CONFIG), DMAEN | WNR | WDSIZE_32 | FLOW_LARGE | (5 << NDSIZE_SHIFT));
+  const uint8_t payload[8] = {0x0A, 0, 1, 2, 3, 4, 5, 6}, word[4] = {0x11, 0x22, 0x33, 0x80};
+  EXPECT_EQ(dma.peripheral_write(DMA_PMAP_EMAC_RX, payload, 8, sc_time_stamp()), 8u);
+  EXPECT_TRUE(dma.peripheral_end_work_unit(DMA_PMAP_EMAC_RX, sc_time_stamp()));
+  EXPECT_EQ(r32(reg(1, DMA_START_ADDR)), status);
+  EXPECT_EQ(dma.peripheral_write(DMA_PMAP_EMAC_RX, word, 4, sc_time_stamp()), 4u);
+  EXPECT_TRUE(dma.peripheral_end_work_unit(DMA_PMAP_EMAC_RX, sc_time_stamp()));
+  wait(1, SC_US);
+  EXPECT_EQ(std::memcmp(host(frame), payload, 8), 0);
+  EXPECT_EQ(std::memcmp(host(status), word, 4), 0);
+  EXPECT_EQ(r16(reg(1, DMA_IRQ_STATUS)), DMA_DONE);
+  EXPECT_TRUE(irqs.high(IRQ_MAC_RX));
+  EXPECT_FALSE(dma.peripheral_end_work_unit(DMA_PMAP_EMAC_RX, sc_time_stamp()));
+  clear_status(1);
+}
+
 void Bench::errors() {
   const uint64_t before = dma.errors();
   // A descriptor that no memory serves: DMA_ERR, the error interrupt.
@@ -516,6 +548,7 @@ void Bench::run() {
   descriptor_lists();
   autobuffer();
   ppi_receive();
+  peripheral_ends_unit();
   errors();
   l1_instruction();
   sdram_to_l1_timing();

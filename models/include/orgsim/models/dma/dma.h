@@ -94,6 +94,11 @@ class DmaController : public Peripheral {
   bool peripheral_ready(unsigned pmap, bool to_memory) const;
   // Word size in bytes of the channel mapped to pmap (its current CONFIG).
   unsigned peripheral_word_size(unsigned pmap) const;
+  // The peripheral ends the channel's current work unit at `at`, as if its
+  // counts had run out after the last element moved (the EMAC ends a unit
+  // with the frame, whatever X_COUNT says): DMA_DONE if DI_EN, then FLOW.
+  // False when no work unit was active.
+  bool peripheral_end_work_unit(unsigned pmap, const sc_core::sc_time& at);
   void on_work_unit_done(unsigned pmap, std::function<void(const sc_core::sc_time&)> fn);
   void on_enable(unsigned pmap, std::function<void(const sc_core::sc_time&)> fn);
 
@@ -147,6 +152,8 @@ class DmaController : public Peripheral {
   // n elements of the current row have moved, the last one done at t: the
   // address and counts step on; rows and work units end here.
   void advance(Channel& c, uint32_t n, sc_core::sc_time& t);
+  // The work unit is complete at t: DMA_DONE (DI_EN), listeners, FLOW.
+  void end_work_unit(Channel& c, sc_core::sc_time& t);
   // Moves n elements (within the current row) between memory and buf,
   // starting at `at`; *took is their bus time. False: DMA_ERR raised.
   bool move(Channel& c, uint8_t* buf, uint32_t n, bool write, const sc_core::sc_time& at,
