@@ -2,6 +2,9 @@
 #define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "orgsim/models/timer/gp_timers.h"
 
+#include <cstdio>
+#include <stdexcept>
+#include <stdexcept>
 #include <string>
 
 #include "orgsim/bf537.h"
@@ -31,7 +34,11 @@ const char* const kNames[GpTimers::kTimers][4] = {
 // enables; TIMER_STATUS 32 bits: TIMIL and TOVF_ERR W1C, TRUN W1C stops the
 // timer at once). All reset to 0.
 GpTimers::GpTimers(sc_core::sc_module_name name, Clocks& clocks)
-    : Peripheral(name, kBase, 0x8C, clocks), pwm_out("pwm_out", kTimers) {
+    : Peripheral(name, kBase, 0x8C, clocks),
+      pwm_out("pwm_out", kTimers),
+      wires_(this, "wires", std::string(),
+             "wires from timer outputs to timer inputs on the carrier board, comma-separated "
+             "OUT>IN pairs (e.g. 0>1: TMR0 drives TMR1's input)") {
   for (unsigned n = 0; n < kTimers; ++n) {
     const uint32_t o = n * TIMER_STRIDE;
     Timer& t = t_[n];
@@ -66,6 +73,26 @@ GpTimers::GpTimers(sc_core::sc_module_name name, Clocks& clocks)
   SC_METHOD(run);
   for (Timer& t : t_) sensitive << t.event;
   dont_initialize();
+  connect_wires();
+}
+
+void GpTimers::connect_wires() {
+  const std::string& spec = wires_.get();
+  size_t pos = 0;
+  while (pos < spec.size()) {
+    size_t end = spec.find(',', pos);
+    if (end == std::string::npos) end = spec.size();
+    const std::string item = spec.substr(pos, end - pos);
+    pos = end + 1;
+    unsigned out = 0, in = 0;
+    char extra = 0;
+    if (std::sscanf(item.c_str(), "%u>%u%c", &out, &in, &extra) != 2 || out >= kTimers ||
+        in >= kTimers || out == in) {
+      throw std::invalid_argument(wires_.key() + ": '" + item +
+                                  "' is not OUT>IN with two different timers 0-7");
+    }
+    connect_input(in, pwm_out[out]);
+  }
 }
 
 void GpTimers::connect_input(unsigned n, sc_core::sc_signal<bool>& signal) {

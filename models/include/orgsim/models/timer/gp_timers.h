@@ -10,7 +10,9 @@
 // inputs are connectable: connect_input() wires any sc_signal<bool> (another
 // timer's PWM output, a sensor model) and drive_input() sets a level from
 // C++. On the chip these connections go through the pin multiplexer
-// (PORTx_FER, PORT_MUX); the model leaves that to whoever makes the wiring.
+// (PORTx_FER, PORT_MUX); the model leaves that to whoever makes the wiring,
+// or to the property `loopback` ("0:1,2:3": TMR0's output drives TMR1's
+// input, TMR2's TMR3's), the board connection a firmware example needs.
 //
 // Interrupts: timer n on SIC input IRQ_TIMER0 + n (19-26), a level line held
 // while TIMILn (or TOVF_ERRn with IRQ_ENA) is set.
@@ -20,6 +22,7 @@
 
 #include "orgsim/models/common/irq.h"
 #include "orgsim/models/common/peripheral.h"
+#include "orgsim/models/common/properties.h"
 
 namespace orgsim::models {
 
@@ -41,6 +44,10 @@ class GpTimers : public Peripheral {
   void reset() override;
 
  private:
+  // Carrier-board wires from timer outputs to timer inputs ("0>1": TMR0's
+  // PWM output drives TMR1's input), made at construction.
+  Property<std::string> wires_;
+  void connect_wires();
   enum class Phase : uint8_t { Idle, Start, Width, Rest };
   struct Timer {
     Register* config = nullptr;
@@ -78,6 +85,7 @@ class GpTimers : public Peripheral {
   sc_core::sc_time align(const sc_core::sc_time& t) const;
   bool asserted_level(unsigned n) const;
 
+  Property<std::string> loopback_;
   std::array<Timer, kTimers> t_;
   Register* enable_ = nullptr;
   Register* status_ = nullptr;
