@@ -538,6 +538,31 @@ void Bench::sdram_to_l1_timing() {
   const sc_time done = irqs.last_rise(IRQ_MDMA0, DmaController::kIrqSourceBase + kD0);
   EXPECT_EQ(done - start, sc_time(7140, SC_NS)) << "took " << (done - start).to_string();
   clear_status(kD0);
+
+  // Contention, both ways: the same copy again, and 1 us into it a core
+  // read of another row of the same SDRAM bank. The core waits for the
+  // burst in flight (longer than on an idle bus), and the copy finds its
+  // row closed by the core's access (longer than 7.14 us).
+  const uint64_t epoch2 = sc_time_stamp().value() / sclk_ps / refresh + 1;
+  wait(sc_time(double((epoch2 * refresh + 10) * sclk_ps), SC_PS) - sc_time_stamp());
+  const sc_time start2 = sc_time_stamp();
+  const uint32_t other_row = 0x100000;
+  orgsim::isa::ExtMemoryModel idle = ebiu.timing_model();
+  unit(kS0, src, 256, 4);
+  unit(kD0, dst, 256, 4);
+  w16(reg(kS0, DMA_CONFIG), DMAEN | WDSIZE_32);
+  w16(reg(kD0, DMA_CONFIG), DMAEN | WNR | WDSIZE_32 | DI_EN);
+  wait(1, SC_US);
+  const sc_time probe = sc_time_stamp();
+  const uint64_t probe_cclk = probe.value() / clocks.cclk_period().value();
+  const uint32_t idle_cycles = idle.access_cycles(other_row, 4, false, probe_cclk);
+  const uint32_t busy_cycles = ebiu.core_latency(other_row, 4, false, false, probe);
+  EXPECT_GT(busy_cycles, idle_cycles);
+  wait(20, SC_US);
+  const sc_time done2 = irqs.last_rise(IRQ_MDMA0, DmaController::kIrqSourceBase + kD0);
+  EXPECT_GT(done2 - start2, sc_time(7140, SC_NS));
+  EXPECT_EQ(std::memcmp(host(dst), host(src), 1024), 0);
+  clear_status(kD0);
 }
 
 void Bench::run() {
