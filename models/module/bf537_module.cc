@@ -38,6 +38,7 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       rtc("rtc", clocks),
       wdog("wdog", clocks),
       dma("dma", clocks),
+      emac("emac", clocks),
       boot_preset_(this, "boot_preset", true,
                    "ELF loading programs PLL and SDRAM as the boot loader would"),
       flash_page_pin_(this, "flash_page_pin", std::string("PF4"),
@@ -106,6 +107,11 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
     }
     return dmc == DMEM_DMC_AB_CACHE && in(BF537_L1_DATA_B + half, half);
   };
+  // EMAC: frames over DMA channels 1 (RX) and 2 (TX), whose DMA_DONE lines
+  // are IRQ_MAC_RX/TX; its own status (SYSTAT) on IRQ_PERIPHERAL_ERROR.
+  bus.map(emac.socket, emac.base(), emac.size(), emac.name());
+  emac.connect_dma(&emac_dma_);
+  emac.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, Emac::kStatusIrqSource);
 }
 
 Bf537Module::~Bf537Module() = default;

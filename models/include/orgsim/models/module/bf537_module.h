@@ -21,6 +21,8 @@
 #include "orgsim/models/ctl/sim_control.h"
 #include "orgsim/models/dma/dma.h"
 #include "orgsim/models/ebiu/ebiu.h"
+#include "orgsim/models/emac/emac.h"
+#include "orgsim/models/emac/emac_dma.h"
 #include "orgsim/models/gpio/gpio.h"
 #include "orgsim/models/pll/pll.h"
 #include "orgsim/models/rtc/rtc.h"
@@ -68,9 +70,11 @@ class Bf537Module : public sc_core::sc_module {
   Rtc rtc;
   Watchdog wdog;
   DmaController dma;
+  Emac emac;
 
  private:
   Property<bool> boot_preset_;
+  EmacDmaPort emac_dma_{dma};
   Property<std::string> flash_page_pin_;
   void wire_system_peripherals();
   std::unique_ptr<isa::ElfImage> elf_;
