@@ -194,11 +194,18 @@ void DmaController::config_written(Channel& c, uint32_t old, uint32_t value) {
     c.config->set(value);
     c.active = c.start_pending = false;
     c.irq_status->clear_bits(DMA_RUN | DFETCH);
-    if (Stream* s = stream_of(c)) s->kick.notify(delay_from_now(t));
+    if (Stream* s = stream_of(c)) {
+      if (s->dst == &c) s->fifo.clear();
+      s->kick.notify(delay_from_now(t));
+    }
     return;
   }
   c.config->set(value);
-  if (!(value & DMAEN)) return;
+  if (!(value & DMAEN)) {
+    // Disabling a stream's destination discards what its FIFO still holds.
+    if (Stream* s = stream_of(c); s && s->dst == &c) s->fifo.clear();
+    return;
+  }
   c.irq_status->set_bits(DMA_RUN);
   if (Stream* s = stream_of(c)) {
     c.start_pending = true;
