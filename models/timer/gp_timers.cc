@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <stdexcept>
-#include <stdexcept>
 #include <string>
 
 #include "orgsim/bf537.h"

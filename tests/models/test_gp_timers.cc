@@ -33,6 +33,9 @@ void settle() {
 }
 
 TEST(GpTimers, PwmCaptureExtClkSinglePulseAndErrors) {
+  // TMR0 -> TMR1 and TMR2 through the board-connection property, TMR0 ->
+  // TMR4 by an explicit connection below.
+  m::PropertyStore::global().set("timers.wires", "0>1,0>2");
   m::Clocks clocks;
   clocks.set(25e6, 500e6, 100e6);
   m::Router bus("bus");
@@ -45,8 +48,6 @@ TEST(GpTimers, PwmCaptureExtClkSinglePulseAndErrors) {
   for (unsigned n = 0; n < 8; ++n) timers.irq[n].connect(&sic, IRQ_TIMER0 + n);
   // The loopback a board would make with the pin multiplexer: TMR0 -> TMR1,
   // TMR2 and TMR4 inputs.
-  timers.connect_input(1, timers.pwm_out[0]);
-  timers.connect_input(2, timers.pwm_out[0]);
   timers.connect_input(4, timers.pwm_out[0]);
 
   std::vector<std::pair<uint64_t, bool>> edges0, edges3, edges6;

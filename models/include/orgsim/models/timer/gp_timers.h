@@ -10,9 +10,8 @@
 // inputs are connectable: connect_input() wires any sc_signal<bool> (another
 // timer's PWM output, a sensor model) and drive_input() sets a level from
 // C++. On the chip these connections go through the pin multiplexer
-// (PORTx_FER, PORT_MUX); the model leaves that to whoever makes the wiring,
-// or to the property `loopback` ("0:1,2:3": TMR0's output drives TMR1's
-// input, TMR2's TMR3's), the board connection a firmware example needs.
+// (PORTx_FER, PORT_MUX) and a board connection; the property `wires`
+// ("0>1,2>3") makes such connections at construction.
 //
 // Interrupts: timer n on SIC input IRQ_TIMER0 + n (19-26), a level line held
 // while TIMILn (or TOVF_ERRn with IRQ_ENA) is set.
@@ -85,7 +84,6 @@ class GpTimers : public Peripheral {
   sc_core::sc_time align(const sc_core::sc_time& t) const;
   bool asserted_level(unsigned n) const;
 
-  Property<std::string> loopback_;
   std::array<Timer, kTimers> t_;
   Register* enable_ = nullptr;
   Register* status_ = nullptr;
