@@ -40,7 +40,8 @@ set_target_properties(vision_bench.elf PROPERTIES LINK_DEPENDS ${ORGSIM_VB_DIR}/
 # docs/firmware.md) and its examples, each run by a CTest through `orgsim
 # run --firmware` (tests/firmware).
 add_subdirectory(runtime)
-foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_capture)
+foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_capture
+                periph_check)
   orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
 endforeach()
 

@@ -2,10 +2,28 @@
 # "Examples") on the modelled BF537: `orgsim run --firmware X.elf`, its
 # console output checked against a host-computed expectation
 # (check_firmware.py).
-foreach(example rt_hello pll_change mdma_list)
+function(orgsim_firmware_test example)
   add_test(NAME firmware_${example}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py
             --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/${example}.elf
-            --example ${example})
+            --example ${example} ${ARGN})
   set_tests_properties(firmware_${example} PROPERTIES TIMEOUT 300)
-endforeach()
+endfunction()
+
+orgsim_firmware_test(rt_hello)
+orgsim_firmware_test(pll_change)
+orgsim_firmware_test(mdma_list)
+# Timer 0's output wired to timer 1's input, as on the carrier board.
+orgsim_firmware_test(pwm_capture --set "module.timers.wires=0>1")
+orgsim_firmware_test(emac_loopback)
+orgsim_firmware_test(periph_check --until 5s)
+
+# The camera example needs one still picture (every frame the same) and
+# the host's conversion of it.
+add_executable(camera_expect camera_expect.cc)
+target_link_libraries(camera_expect PRIVATE orgsim_models)
+set(ORGSIM_CAMERA_TEST_IMAGE /usr/share/doc/opencv-doc/examples/data/baboon.jpg)
+if(EXISTS ${ORGSIM_CAMERA_TEST_IMAGE})
+  orgsim_firmware_test(camera_capture --camera ${ORGSIM_CAMERA_TEST_IMAGE}
+                       --camera-expect $<TARGET_FILE:camera_expect>)
+endif()

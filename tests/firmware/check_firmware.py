@@ -130,7 +130,35 @@ def check_pwm_capture(out, code):
     expect("done" in got, "no 'pwm: done'")
 
 
+def check_camera_capture(out, code, expected_crc):
+    got = lines_with(out, "camera:")
+    expect("sensor PID 0x76 VER 0x73" in got, "OV7670 IDs not read (PID 0x76, VER 0x73)")
+    want = f"frame 320x240 crc32 {expected_crc}"
+    expect(want in got, f"expected 'camera: {want}' (the host's YUV422 of the picture)")
+    expect(code == 0, f"exit code {code}")
+
+
+def check_periph_check(out, code):
+    expect(code == 0, f"exit code {code}")
+    got = lines_with(out, "gpio:") + lines_with(out, "periph:")
+    expect("port F data 0x00a0" in got, "GPIO set/clear/toggle: expected data 0x00a0")
+    expect("software interrupt 1 time(s), pin 8 now 0" in got, "GPIO software interrupt")
+    w = [l for l in lines_with(out, "wdog:") if l.startswith("expired after")]
+    expect(len(w) == 1, "no watchdog line")
+    us = int(w[0].split()[2])
+    # 1 ms of SCLK plus the interrupt entry and two MMR writes
+    expect(1000 <= us <= 1010, f"watchdog after {us} us, expected 1000-1010")
+    r = [l for l in lines_with(out, "rtc:")]
+    expect(len(r) == 1, "no RTC line")
+    m = re.match(r"(\d+) seconds in (\d+) ms$", r[0])
+    expect(m and int(m.group(1)) == 2, f"RTC: {r[0]}")
+    expect(1999 <= int(m.group(2)) <= 2001, f"RTC: two seconds took {m.group(2)} ms of CCLK")
+    expect("done" in got, "no 'periph: done'")
+
+
 CHECKS = {
+    "periph_check": check_periph_check,
+    "camera_capture": check_camera_capture,
     "pwm_capture": check_pwm_capture,
     "emac_loopback": check_emac_loopback,
     "mdma_list": check_mdma_list,
@@ -145,17 +173,29 @@ def main():
     ap.add_argument("--elf", required=True)
     ap.add_argument("--example", required=True, choices=sorted(CHECKS))
     ap.add_argument("--set", action="append", default=[])
-    ap.add_argument("--until", default="10s")
+    ap.add_argument("--until", default="2s")
+    ap.add_argument("--camera", help="still picture for the camera (orgsim run --camera)")
+    ap.add_argument("--camera-expect", help="camera_expect: the host's checksum of the picture")
     args = ap.parse_args()
     cmd = [args.orgsim, "run", "--firmware", args.elf, "--until", args.until]
     for s in args.set:
         cmd += ["--set", s]
+    extra = ()
+    if args.camera:
+        cmd += ["--camera", args.camera]
+        host = subprocess.run([args.camera_expect, args.camera, "320", "240"],
+                              stdout=subprocess.PIPE, text=True, check=True)
+        m = re.match(r"crc32 ([0-9a-f]{8})$", host.stdout.strip())
+        if not m:
+            print(f"check_firmware: camera_expect printed {host.stdout!r}", file=sys.stderr)
+            return 1
+        extra = (m.group(1),)
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                           errors="replace", timeout=600)
     sys.stdout.write(proc.stdout)
     sys.stderr.write(proc.stderr)
     try:
-        CHECKS[args.example](proc.stdout, proc.returncode)
+        CHECKS[args.example](proc.stdout, proc.returncode, *extra)
     except CheckFailed as e:
         print(f"check_firmware: {args.example}: FAILED: {e}", file=sys.stderr)
         return 1

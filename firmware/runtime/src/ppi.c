@@ -3,6 +3,7 @@
 #include <orgsim/rt/cache.h>
 #include <orgsim/rt/dma.h>
 #include <orgsim/rt/gpio.h>
+#include <orgsim/rt/irq.h>
 #include <orgsim/rt/mmio.h>
 #include <orgsim/rt/ppi.h>
 
@@ -39,6 +40,26 @@ void ppi_clear_status(uint16_t bits) {
   rt_ssync();
 }
 
+/* Set by the DMA0 interrupt handlers: the frame is in memory, or the
+ * channel stopped with an error. */
+static volatile int capture_state;
+
+static void on_dma0_done(unsigned id, void *arg) {
+  (void)id;
+  (void)arg;
+  dma_clear_irq(0, DMA_DONE);
+  capture_state = 1;
+}
+
+static void on_dma_error(unsigned id, void *arg) {
+  (void)id;
+  (void)arg;
+  if (dma_irq_status(0) & DMA_ERR) {
+    dma_clear_irq(0, DMA_ERR);
+    capture_state = -1;
+  }
+}
+
 int ppi_capture_frame(void *buf, uint16_t width, uint16_t height) {
   const unsigned ch = 0; /* PMAP PPI at reset */
   ppi_disable();
@@ -46,15 +67,34 @@ int ppi_capture_frame(void *buf, uint16_t width, uint16_t height) {
   dma_clear_irq(ch, DMA_DONE | DMA_ERR);
   ppi_clear_status(0xFFFF);
   rt_dcache_invalidate(buf, (unsigned)width * height * 2);
+  capture_state = 0;
+  /* A frame takes tens of milliseconds: sleep in IDLE until DMA0's
+   * DMA_DONE (IRQ_PPI) or a DMA error (IRQ_DMA_ERROR) instead of polling. */
+  rt_irq_attach(IRQ_PPI, on_dma0_done, 0);
+  rt_irq_attach(IRQ_DMA_ERROR, on_dma_error, 0);
   /* Two bytes per pixel packed into one 16-bit DMA word; one row per
    * line. */
   dma_start(ch, buf, (uint16_t)(WNR | WDSIZE_16 | DMA2D | DI_EN), width, 2, height, 2);
   ppi_configure((uint16_t)(PPI_RX_EXT_FS23 | PPI_PACK_EN), (uint16_t)(2 * width), 0, height);
   ppi_enable();
-  const int r = dma_wait(ch);
+  /* Check and IDLE with interrupts off: the DMA interrupt cannot slip in
+   * between; its SIC line still wakes the core (SIC_IWR), and the handler
+   * runs once they are back on. */
+  for (;;) {
+    const uint32_t imask = rt_irq_save();
+    if (capture_state) {
+      rt_irq_restore(imask);
+      break;
+    }
+    __asm__ volatile("idle;");
+    rt_irq_restore(imask);
+  }
   ppi_disable();
   dma_stop(ch);
+  rt_irq_detach(IRQ_PPI);
+  rt_irq_detach(IRQ_DMA_ERROR);
   rt_dcache_invalidate(buf, (unsigned)width * height * 2);
-  if (r) return -1;
-  return (ppi_status() & PPI_STATUS_ERRORS) ? -1 : 0;
+  if (capture_state < 0) return -1;
+  /* FT_ERR is left out: it reports the length of a frame before this one. */
+  return (ppi_status() & (PPI_STATUS_ERRORS & ~PPI_FT_ERR)) ? -1 : 0;
 }

@@ -23,7 +23,9 @@ void ppi_clear_status(uint16_t bits);
 
 /* Captures one frame of `width` x `height` 16-bit samples (YUV422: two
  * bytes per pixel, packed 8-bit PPI data) into `buf` with DMA0 in 2D, then
- * stops the PPI. Returns 0, or -1 on a DMA error or PPI status error. */
+ * stops the PPI. Sleeps in IDLE meanwhile, woken by DMA0's interrupt
+ * (handlers on IRQ_PPI and IRQ_DMA_ERROR for the time of the capture).
+ * Returns 0, or -1 on a DMA error or a PPI overrun/underrun/line error. */
 int ppi_capture_frame(void *buf, uint16_t width, uint16_t height);
 
 #endif /* ORGSIM_RT_PPI_H */
