@@ -3,6 +3,7 @@
 // loopback, catch-up to a decoupled initiator's local time, the file and
 // TCP backends, and the DMA request hooks.
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -53,10 +54,16 @@ TEST(Uart, TimingStatusInterruptsAndBackends) {
   m::Sic sic("sic", clocks);
   m::Uart uart0("uart0", U0, clocks, "stdout");
   m::Uart uart1("uart1", U1, clocks, "none");
+  // A third UART, only for the pty backend (its registers at a free address).
+  constexpr uint32_t U2 = 0xFFC02100;
+  const bool have_pty = access("/dev/ptmx", R_OK | W_OK) == 0;
+  if (have_pty) m::PropertyStore::global().set("uart2.backend", "pty");
+  m::Uart uart2("uart2", U2, clocks, "none");
   cpu.socket.bind(bus.target);
   bus.map(sic.socket, sic.base(), sic.size(), "sic");
   bus.map(uart0.socket, uart0.base(), uart0.size(), "uart0");
   bus.map(uart1.socket, uart1.base(), uart1.size(), "uart1");
+  bus.map(uart2.socket, uart2.base(), uart2.size(), "uart2");
   uart0.rx_irq.connect(&sic, IRQ_UART0_RX);
   uart0.tx_irq.connect(&sic, IRQ_UART0_TX);
   uart0.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, 4);
@@ -214,6 +221,31 @@ TEST(Uart, TimingStatusInterruptsAndBackends) {
     char got = 0;
     EXPECT_EQ(recv(client, &got, 1, 0), 1);
     EXPECT_EQ(got, '!');
+
+    // pty: the slave named by the backend is a serial line to the firmware.
+    if (!have_pty) {
+      sc_stop();
+      return;
+    }
+    const std::string desc = uart2.backend().describe();
+    ASSERT_EQ(desc.rfind("pty /dev/", 0), 0u) << desc;
+    const int slave = open(desc.substr(4).c_str(), O_RDWR | O_NOCTTY);
+    ASSERT_GE(slave, 0);
+    cpu.write16(U2 + UART_LCR, UART_LCR_DLAB | UART_LCR_WLS_8);
+    cpu.write16(U2 + UART_DLL, 54);
+    cpu.write16(U2 + UART_LCR, UART_LCR_WLS_8);
+    cpu.write16(U2 + UART_GCTL, UART_GCTL_UCEN);
+    ASSERT_EQ(write(slave, "k", 1), 1);
+    const uint64_t poll2 = (now_ps() / 1000000000ull + 1) * 1000000000ull;
+    wait(ps(poll2 - now_ps() + kFrame8N1));
+    EXPECT_EQ(cpu.read16(U2 + UART_LSR) & UART_LSR_DR, UART_LSR_DR);
+    EXPECT_EQ(cpu.read16(U2 + UART_RBR), uint32_t('k'));
+    cpu.write16(U2 + UART_THR, 'p');
+    wait(ps(kFrame8N1));
+    char echo = 0;
+    EXPECT_EQ(read(slave, &echo, 1), 1);
+    EXPECT_EQ(echo, 'p');
+    close(slave);
     sc_stop();
   };
   sc_spawn(stimulus);
