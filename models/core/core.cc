@@ -178,11 +178,16 @@ void Core::apply_interrupts() {
 }
 
 void Core::wait_in_idle() {
-  if (on_idle) on_idle();
+  // Kernel time catches up with the core first: what IDLE starts (the PLL's
+  // relock) starts at the core's time.
   qk_.sync();
+  if (on_idle) on_idle();
   isa::Cpu& cpu = *cpu_;
   const sc_core::sc_time start = sc_core::sc_time_stamp();
   const uint64_t timer_left = cpu.core_timer_cycles_left();
+  // The idle time is counted at the clock the core slept at: a PLL relock
+  // that ends the wait changes CCLK only from then on.
+  const uint64_t period = clocks_.cclk_period().value();
   auto can_wake = [&] {
     if (woken_ || hold_requested_) return true;
     if (!sic_) return false;
@@ -194,13 +199,12 @@ void Core::wait_in_idle() {
   };
   if (!can_wake()) {
     if (timer_left != UINT64_MAX) {
-      wait(clocks_.cclks(timer_left), wake_event_);
+      wait(sc_core::sc_time::from_value(timer_left * period), wake_event_);
     } else {
       wait(wake_event_);
     }
   }
   const sc_core::sc_time elapsed = sc_core::sc_time_stamp() - start;
-  const uint64_t period = clocks_.cclk_period().value();
   const uint64_t total_ps = elapsed.value() + idle_remainder_ps_;
   uint64_t cycles = total_ps / period;
   if (timer_left != UINT64_MAX && cycles > timer_left && !woken_) cycles = timer_left;
