@@ -3,6 +3,7 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -93,6 +94,9 @@ class ImageListSource : public FrameSource {
 class VideoSource : public FrameSource {
  public:
   explicit VideoSource(std::string path) : path_(std::move(path)) {
+    if (!std::filesystem::is_regular_file(path_)) {
+      throw std::runtime_error("camera source: no such file " + path_);
+    }
     if (!open() || !read_next())
       throw std::runtime_error("camera source: cannot read video " + path_);
   }
@@ -158,6 +162,7 @@ std::unique_ptr<FrameSource> open_frame_source(const std::string& spec) {
   if (spec.find_first_of("*?[") != std::string::npos) {
     std::vector<std::string> files = expand_glob(spec);
     if (files.empty()) throw std::runtime_error("camera source: no file matches " + spec);
+    if (files.size() == 1 && is_video(files[0])) return std::make_unique<VideoSource>(files[0]);
     return std::make_unique<ImageListSource>(std::move(files));
   }
   if (spec.find(',') != std::string::npos) {

@@ -130,15 +130,37 @@ void OvSensor::run() {
     f.total_lines = m.frame_lines;
     f.vsync_active_high = m.vsync_active_high;
     if (sink_) sink_->video_frame(f);
-    const uint32_t line_bytes = m.width * 2;
     bool converted = false;
     bool aborted = false;
+    const uint32_t line_bytes = m.width * 2;
+    const sc_core::sc_time frame_end = at(m.frame_clocks());
+    auto line_start = [&](uint32_t k) { return at(uint64_t(m.sensor_line(k)) * m.line_clocks); };
+    auto last_byte = [&](uint32_t k) {
+      VideoLine l;
+      l.href_start = line_start(k);
+      l.pclk_hz = m.pclk_hz;
+      return l.byte_time(line_bytes - 1);
+    };
+    const sc_core::sc_event* listen_ev = sink_ ? sink_->video_listening_changed() : nullptr;
     for (uint32_t k = 0; k < m.height && !aborted; ++k) {
+      if (listen_ev && !sink_->video_listening()) {
+        // Nobody listens: sleep to the frame's end unless that changes,
+        // then go on with the first line still to come.
+        if (frame_end > sc_core::sc_time_stamp()) {
+          sc_core::wait(frame_end - sc_core::sc_time_stamp(), reset_ev_ | *listen_ev);
+        }
+        if (reset_pending_) {
+          aborted = true;
+          break;
+        }
+        while (k < m.height && last_byte(k) < sc_core::sc_time_stamp()) ++k;
+        if (k >= m.height) break;
+      }
       VideoLine l;
       l.frame = index;
       l.line = k;
       l.bytes = line_bytes;
-      l.href_start = at(uint64_t(m.sensor_line(k)) * m.line_clocks);
+      l.href_start = line_start(k);
       l.pclk_hz = m.pclk_hz;
       l.href_active_high = m.href_active_high;
       l.itu656 = m.itu656;
@@ -167,7 +189,7 @@ void OvSensor::run() {
       l.data = frame_bytes_.data() + size_t(k) * line_bytes;
       sink_->video_line(l);
     }
-    if (aborted || !wait_until(at(m.frame_clocks()))) continue;
+    if (aborted || !wait_until(frame_end)) continue;
   }
 }
 

@@ -33,19 +33,25 @@ Image scale_image(const Image& src, uint32_t width, uint32_t height) {
 
 std::vector<uint8_t> rgb_to_yuv422(const Image& img, YuvOrder order, YuvRange range) {
   if (img.width % 2) throw std::invalid_argument("rgb_to_yuv422: odd width");
-  const bool limited = range == YuvRange::Limited;
-  auto clamp8 = [](double v) { return uint8_t(std::clamp<long>(std::lround(v), 0, 255)); };
+  // BT.601 coefficients in 1/65536 (full range as libjpeg's FIX(); limited
+  // range scaled by 219/255 and 224/255). Integer arithmetic: every host
+  // computes the same bytes.
+  struct Coefficients {
+    int32_t yr, yg, yb, ur, ug, ub, vr, vg, vb, y_offset;
+  };
+  static constexpr Coefficients kFull{19595, 38470, 7471,   -11059, -21709,
+                                      32768, 32768, -27439, -5329,  0};
+  static constexpr Coefficients kLimited{16829, 33039, 6416,   -9714, -19070,
+                                         28784, 28784, -24103, -4681, 16};
+  const Coefficients& k = range == YuvRange::Limited ? kLimited : kFull;
+  auto clamp8 = [](int32_t v) { return uint8_t(std::clamp<int32_t>(v, 0, 255)); };
+  // Arithmetic shifts round half up (towards +infinity), also for negatives.
   auto luma = [&](const uint8_t* p) {
-    const double y = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
-    return limited ? 16.0 + y * 219.0 / 255.0 : y;
+    return clamp8(k.y_offset + ((k.yr * p[0] + k.yg * p[1] + k.yb * p[2] + (1 << 15)) >> 16));
   };
-  auto cb = [&](const uint8_t* p) {
-    const double c = -0.168736 * p[0] - 0.331264 * p[1] + 0.5 * p[2];
-    return 128.0 + (limited ? c * 224.0 / 255.0 : c);
-  };
-  auto cr = [&](const uint8_t* p) {
-    const double c = 0.5 * p[0] - 0.418688 * p[1] - 0.081312 * p[2];
-    return 128.0 + (limited ? c * 224.0 / 255.0 : c);
+  auto chroma = [&](const uint8_t* a, const uint8_t* b, int32_t cr, int32_t cg, int32_t cb) {
+    const int32_t sum = cr * (a[0] + b[0]) + cg * (a[1] + b[1]) + cb * (a[2] + b[2]);
+    return clamp8(128 + ((sum + (1 << 16)) >> 17));
   };
   std::vector<uint8_t> out(size_t(img.width) * img.height * 2);
   uint8_t* o = out.data();
@@ -54,8 +60,8 @@ std::vector<uint8_t> rgb_to_yuv422(const Image& img, YuvOrder order, YuvRange ra
     for (uint32_t x = 0; x < img.width; x += 2, o += 4) {
       const uint8_t* p0 = row + size_t(x) * 3;
       const uint8_t* p1 = p0 + 3;
-      const uint8_t y0 = clamp8(luma(p0)), y1 = clamp8(luma(p1));
-      const uint8_t u = clamp8((cb(p0) + cb(p1)) / 2), v = clamp8((cr(p0) + cr(p1)) / 2);
+      const uint8_t y0 = luma(p0), y1 = luma(p1);
+      const uint8_t u = chroma(p0, p1, k.ur, k.ug, k.ub), v = chroma(p0, p1, k.vr, k.vg, k.vb);
       switch (order) {
         case YuvOrder::YUYV: o[0] = y0, o[1] = u, o[2] = y1, o[3] = v; break;
         case YuvOrder::YVYU: o[0] = y0, o[1] = v, o[2] = y1, o[3] = u; break;

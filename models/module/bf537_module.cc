@@ -5,6 +5,7 @@
 #include "orgsim/bf537.h"
 #include "orgsim/isa/memory.h"
 #include "orgsim/models/common/log.h"
+#include "orgsim/models/common/log.h"
 
 namespace orgsim::models {
 
@@ -38,9 +39,15 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       rtc("rtc", clocks),
       wdog("wdog", clocks),
       dma("dma", clocks),
+      twi("twi", clocks, twi_bus),
+      ppi("ppi", clocks),
       emac("emac", clocks),
       boot_preset_(this, "boot_preset", true,
                    "ELF loading programs PLL and SDRAM as the boot loader would"),
+      camera_sensor_(this, "camera.sensor", std::string("ov7670"),
+                     "camera on the PPI and TWI: ov7670, ov9655, ov7725 or none"),
+      camera_source_(this, "camera.source", default_camera_source(),
+                     "camera pictures: an image, a comma list, a glob or a video file"),
       flash_page_pin_(this, "flash_page_pin", std::string("PF4"),
                       "GPIO selecting the flash's upper 2 MB (CM-BF537E: PF4)") {
   core.socket.bind(bus.target);
@@ -89,6 +96,7 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
     return s;
   };
   simctl.on_exit = [this](int code) { core.finish(isa::StopReason::Exited, code); };
+  wire_camera();
   wire_system_peripherals();
   // DMA: its registers on the peripheral bus, its traffic through the same
   // router as the core's (L1 RAMs, EBIU), its interrupts to the SIC.
@@ -112,6 +120,38 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
   bus.map(emac.socket, emac.base(), emac.size(), emac.name());
   emac.connect_dma(&emac_dma_);
   emac.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, Emac::kStatusIrqSource);
+}
+
+// TWI, PPI and camera (docs/platform.md, "Camera", "PPI", "TWI"): the
+// sensor's SCCB port on the TWI bus, its video port on the PPI, the PPI's
+// data into DMA channel 0; IRQ_TWI, and the PPI's errors on the peripheral
+// error input. A camera source that cannot be read ends the set-up with a
+// message naming it; only the default (the opencv-doc samples) may be
+// missing, the camera then shows black.
+void Bf537Module::wire_camera() {
+  for (Peripheral* p : std::initializer_list<Peripheral*>{&twi, &ppi}) {
+    bus.map(p->socket, p->base(), p->size(), p->name());
+  }
+  twi.irq.connect(&sic, IRQ_TWI);
+  ppi.error_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, kPpiErrorIrqSource);
+  ppi.set_dma(&ppi_dma_);
+  if (camera_sensor_.get() == "none") return;
+  std::unique_ptr<FrameSource> source;
+  try {
+    source = open_frame_source(camera_source_.get());
+  } catch (const std::exception& e) {
+    if (camera_source_.get() != default_camera_source()) {
+      throw std::runtime_error(camera_source_.key() + ": " + e.what());
+    }
+    log_warning(this, std::string(e.what()) + ": the camera shows black");
+  }
+  try {
+    camera = make_sensor(camera_sensor_.get(), "camera", std::move(source));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(camera_sensor_.key() + ": " + e.what());
+  }
+  twi_bus.attach(camera->sccb_address(), camera.get());
+  camera->connect(&ppi);
 }
 
 Bf537Module::~Bf537Module() = default;

@@ -27,6 +27,9 @@ Ppi::Ppi(sc_core::sc_module_name name, Clocks& clocks) : Peripheral(name, kBase,
   delay_ = &regs_[PPI_DELAY - kBase];
   frame_ = &regs_[PPI_FRAME - kBase];
   control_->on_write = [this](uint32_t old, uint32_t v) {
+    if ((old ^ v) & (PPI_PORT_EN | PPI_PORT_DIR | PPI_XFR_TYPE_MASK | PPI_PORT_CFG_MASK)) {
+      listening_ev_.notify(now() - sc_core::sc_time_stamp());
+    }
     if (!(old & PPI_PORT_EN) && (v & PPI_PORT_EN)) {
       // Enabling: the port waits for the next frame start; events on the
       // pins before the write (the initiator's local time) do not count.

@@ -50,6 +50,9 @@ class VideoSink {
   // False: the receiver ignores lines now (the sensor then skips the
   // conversion of its picture, not its timing).
   virtual bool video_listening() const { return true; }
+  // Notified when video_listening() may have changed (nullptr: never), so
+  // that a sensor nobody listens to sleeps through its frames.
+  virtual const sc_core::sc_event* video_listening_changed() const { return nullptr; }
 };
 
 }  // namespace orgsim::models

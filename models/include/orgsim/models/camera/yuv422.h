@@ -23,14 +23,15 @@ const char* yuv_order_name(YuvOrder order);
 // returns a copy when the size already matches.
 Image scale_image(const Image& src, uint32_t width, uint32_t height);
 
-// YUV 4:2:2 bytes of `rgb` (width must be even): per pixel
-//   Y  =       0.299 R + 0.587 G + 0.114 B
-//   Cb = 128 - 0.168736 R - 0.331264 G + 0.5 B
-//   Cr = 128 + 0.5 R - 0.418688 G - 0.081312 B
-// (BT.601, full range); limited range scales Y by 219/255 plus 16 and Cb/Cr
-// by 224/255 around 128. Each value is rounded to the nearest integer (half
-// away from zero) and clamped; the pair's U and V are the rounded means of
-// the two pixels' unrounded Cb and Cr.
+// YUV 4:2:2 bytes of `rgb` (width must be even), ITU-R BT.601 in integer
+// arithmetic with 16-bit coefficients (libjpeg's for full range):
+//   Y  = (19595 R + 38470 G + 7471 B + 2^15) >> 16
+//   U  = 128 + ((-11059 (R0+R1) - 21709 (G0+G1) + 32768 (B0+B1) + 2^16) >> 17)
+//   V  = 128 + ((32768 (R0+R1) - 27439 (G0+G1) - 5329 (B0+B1) + 2^16) >> 17)
+// (U and V from the pixel pair's sums, i.e. their mean; shifts are
+// arithmetic, rounding half up); limited range uses 16829 33039 6416 with
+// Y + 16, and -9714 -19070 28784 / 28784 -24103 -4681 for U/V (the full
+// coefficients x 219/255 and x 224/255). Results are clamped to 0..255.
 std::vector<uint8_t> rgb_to_yuv422(const Image& rgb, YuvOrder order, YuvRange range);
 
 }  // namespace orgsim::models

@@ -18,6 +18,7 @@
 #include "orgsim/models/common/clocks.h"
 #include "orgsim/models/common/properties.h"
 #include "orgsim/models/core/core.h"
+#include "orgsim/models/camera/ov_sensor.h"
 #include "orgsim/models/ctl/sim_control.h"
 #include "orgsim/models/dma/dma.h"
 #include "orgsim/models/ebiu/ebiu.h"
@@ -26,7 +27,10 @@
 #include "orgsim/models/gpio/gpio.h"
 #include "orgsim/models/pll/pll.h"
 #include "orgsim/models/rtc/rtc.h"
+#include "orgsim/models/ppi/ppi.h"
+#include "orgsim/models/ppi/ppi_dma.h"
 #include "orgsim/models/sic/sic.h"
+#include "orgsim/models/twi/twi.h"
 #include "orgsim/models/timer/gp_timers.h"
 #include "orgsim/models/uart/uart.h"
 #include "orgsim/models/wdog/watchdog.h"
@@ -70,10 +74,21 @@ class Bf537Module : public sc_core::sc_module {
   Rtc rtc;
   Watchdog wdog;
   DmaController dma;
+  // The TWI with its bus, the PPI on DMA channel 0, and the camera on both
+  // (module.camera.sensor: ov7670, ov9655, ov7725; nullptr for none).
+  TwiBus twi_bus;
+  Twi twi;
+  Ppi ppi;
+  std::unique_ptr<OvSensor> camera;
+  // The PPI's source on the shared peripheral error input (UARTs 5/6, EMAC 4).
+  static constexpr unsigned kPpiErrorIrqSource = 3;
   Emac emac;
 
  private:
   Property<bool> boot_preset_;
+  Property<std::string> camera_sensor_, camera_source_;
+  PpiDmaPort ppi_dma_{dma};
+  void wire_camera();
   EmacDmaPort emac_dma_{dma};
   Property<std::string> flash_page_pin_;
   void wire_system_peripherals();

@@ -29,6 +29,7 @@ class Ppi : public Peripheral, public VideoSink {
   void video_frame(const VideoFrame& frame) override;
   void video_line(const VideoLine& line) override;
   bool video_listening() const override;
+  const sc_core::sc_event* video_listening_changed() const override { return &listening_ev_; }
 
   // Statistics for tests and traces.
   uint64_t lines_captured() const { return lines_captured_; }
@@ -46,6 +47,7 @@ class Ppi : public Peripheral, public VideoSink {
 
   Register *control_, *status_, *count_, *delay_, *frame_;
   DmaRxPort* dma_ = nullptr;
+  sc_core::sc_event listening_ev_;
   sc_core::sc_time enabled_at_;
   bool synced_ = false;      // a frame start seen since enabling
   uint32_t lines_ = 0;       // lines of the current frame
