@@ -37,6 +37,7 @@ add_library(orgsim_models STATIC
   uart/uart_backend.cc
   timer/gp_timers.cc
   profile/profiler.cc
+  gdb/gdb_server.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)

@@ -243,6 +243,21 @@ std::string Core::describe_pc(uint32_t pc) {
 
 std::string Core::register_dump() { return isa::register_dump(*cpu_); }
 
+StopReason Core::run_chunk(uint64_t cycle_limit) {
+  isa::Cpu& cpu = *cpu_;
+  if (debugger_ && ++chunks_since_poll_ >= 256) {
+    chunks_since_poll_ = 0;
+    if (debugger_->interrupt_requested()) hold_requested_ = true;
+  }
+  if (!debugger_ || !debugger_->stepping()) return cpu.run_until(cycle_limit);
+  while (cpu.stats().cycles < cycle_limit && !hold_requested_ && !finished_) {
+    const StopReason r = cpu.step();
+    if (r != StopReason::None) return r;
+    if (debugger_->check_after_bundle()) return StopReason::Breakpoint;
+  }
+  return StopReason::CycleLimit;
+}
+
 void Core::run_thread() {
   isa::Cpu& cpu = *cpu_;
   const sc_core::sc_time quantum = quantum_.get();
@@ -251,8 +266,10 @@ void Core::run_thread() {
     if (hold_requested_) {
       qk_.sync();
       held_ = true;
-      if (on_debug_stop) {
-        on_debug_stop(StopReason::HostRequest);
+      if (debugger_) {
+        hold_requested_ = false;
+        held_ = false;
+        debugger_->stopped(StopReason::HostRequest);
       } else {
         while (held_) wait(release_event_);
       }
@@ -274,7 +291,7 @@ void Core::run_thread() {
     chunk_timing0_ = cpu.timing().now();
     chunk_local0_ = qk_.get_local_time();
     in_run_ = true;
-    const StopReason r = cpu.run_until(chunk_cycles0_ + budget);
+    const StopReason r = run_chunk(chunk_cycles0_ + budget);
     in_run_ = false;
     const uint64_t ran = cpu.stats().cycles - chunk_cycles0_;
     usage_.busy_cycles += ran;
@@ -285,9 +302,9 @@ void Core::run_thread() {
       case StopReason::Idle: break;
       case StopReason::HostRequest: break;  // a poke: the loop looks at what changed
       case StopReason::Breakpoint:
-        if (on_debug_stop) {
+        if (debugger_) {
           qk_.sync();
-          on_debug_stop(r);
+          debugger_->stopped(r);
           break;
         }
         finish(r, 133);
@@ -298,6 +315,7 @@ void Core::run_thread() {
     }
   }
   qk_.sync();
+  if (debugger_) debugger_->program_ended(stop_reason_, exit_code_);
   if (on_finish) on_finish();
   finished_event_.notify(sc_core::SC_ZERO_TIME);
 }

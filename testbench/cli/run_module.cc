@@ -19,6 +19,7 @@
 #include "orgsim/isa/report.h"
 #include "orgsim/models/common/log.h"
 #include "orgsim/models/common/properties.h"
+#include "orgsim/models/gdb/gdb_server.h"
 #include "orgsim/models/module/bf537_module.h"
 #include "orgsim/models/profile/profiler.h"
 
@@ -40,6 +41,7 @@ constexpr const char* kRunUsage =
     "  --until TIME          stop at this simulated time (e.g. 2s, 150ms)\n"
     "  --out DIR             write usage.csv, console.txt, summary.json there\n"
     "  --quantum TIME        temporal-decoupling quantum (module.core.quantum)\n"
+    "  --gdb PORT            wait for bfin-elf-gdb on 127.0.0.1:PORT (target remote :PORT)\n"
     "  --timing on|off       the cycle model (module.core.timing)\n"
     "  --camera SOURCE       the camera's frame source (module.camera.source)\n"
     "  --set KEY=VALUE       any model property; --list-properties shows them\n"
@@ -55,6 +57,7 @@ struct RunOptions {
   std::string environment = "auto";
   std::string until;
   std::string out_dir;
+  int gdb_port = -1;
   bool list_properties = false;
   bool quiet = false;
   std::vector<std::string> program_args;
@@ -103,6 +106,15 @@ bool parse(int argc, char** argv, RunOptions* o) {
     } else if (a == "--quantum") {
       if (!need()) return false;
       props.set("module.core.quantum", value);
+    } else if (a == "--gdb") {
+      if (!need()) return false;
+      char* end = nullptr;
+      const long port = std::strtol(value.c_str(), &end, 10);
+      if (!end || *end || port < 0 || port > 65535) {
+        std::fprintf(stderr, "orgsim run: --gdb takes a TCP port, not '%s'\n", value.c_str());
+        return false;
+      }
+      o->gdb_port = int(port);
     } else if (a == "--timing") {
       if (!need()) return false;
       props.set("module.core.timing", value);
@@ -239,6 +251,22 @@ int cmd_run_module(int argc, char** argv) {
     return isa::kExitLoad;
   }
   profiler->start();
+  std::unique_ptr<models::GdbServer> gdb;
+  if (opt.gdb_port >= 0) {
+    try {
+      gdb = std::make_unique<models::GdbServer>(*module, uint16_t(opt.gdb_port));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "orgsim run: %s\n", e.what());
+      return isa::kExitUsage;
+    }
+    std::fprintf(stderr, "orgsim run: waiting for gdb on 127.0.0.1:%u\n", gdb->port());
+    try {
+      gdb->wait_for_client();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "orgsim run: %s\n", e.what());
+      return isa::kExitUsage;
+    }
+  }
   // One module alone: its end is the end of the simulation.
   module->core.on_finish = [] { sc_core::sc_stop(); };
 

@@ -86,9 +86,26 @@ class Core : public sc_core::sc_module {
   // A non-maskable interrupt (the watchdog's NMI event): IVG 2 is raised at
   // the next bundle boundary, waking the core from IDLE.
   void raise_nmi();
-  // Called, on the core's thread, when the core stops for a debugger reason
-  // (breakpoint, step done, hold); the callee may block in wait().
-  std::function<void(isa::StopReason)> on_debug_stop;
+  // A debugger (the GDB server) attached to this core. Its callbacks run on
+  // the core's thread; while stopped() blocks, simulated time stands still
+  // for the whole simulation.
+  class Debugger {
+   public:
+    virtual ~Debugger() = default;
+    // The core stopped (a hold, a breakpoint, a step): returns when the
+    // debugger lets it run again.
+    virtual void stopped(isa::StopReason why) = 0;
+    // Breakpoints, watchpoints or a single step are armed: the core then
+    // runs bundle by bundle and asks check_after_bundle() after each.
+    virtual bool stepping() const = 0;
+    virtual bool check_after_bundle() = 0;
+    // Asked every few hundred quanta while running: true stops the core
+    // (the debugger's interrupt request).
+    virtual bool interrupt_requested() = 0;
+    // The program ended.
+    virtual void program_ended(isa::StopReason why, int code) = 0;
+  };
+  void set_debugger(Debugger* d) { debugger_ = d; }
   sc_core::sc_event& finished_event() { return finished_event_; }
   uint64_t mmr_errors() const { return mmr_errors_; }
   // Text of the bundle at pc and a register dump, for fault reports.
@@ -97,6 +114,8 @@ class Core : public sc_core::sc_module {
 
  private:
   void run_thread();
+  // Runs until the cycle limit or a stop, bundle by bundle under a debugger.
+  isa::StopReason run_chunk(uint64_t cycle_limit);
   void map_dmi();
   void apply_interrupts();
   void wait_in_idle();
@@ -137,6 +156,8 @@ class Core : public sc_core::sc_module {
   bool woken_ = false;
   bool held_ = false;
   bool hold_requested_ = false;
+  Debugger* debugger_ = nullptr;
+  uint32_t chunks_since_poll_ = 0;
   bool finished_ = false;
   isa::StopReason stop_reason_ = isa::StopReason::None;
   int exit_code_ = 0;
