@@ -135,12 +135,6 @@ void OvSensor::run() {
     const uint32_t line_bytes = m.width * 2;
     const sc_core::sc_time frame_end = at(m.frame_clocks());
     auto line_start = [&](uint32_t k) { return at(uint64_t(m.sensor_line(k)) * m.line_clocks); };
-    auto last_byte = [&](uint32_t k) {
-      VideoLine l;
-      l.href_start = line_start(k);
-      l.pclk_hz = m.pclk_hz;
-      return l.byte_time(line_bytes - 1);
-    };
     const sc_core::sc_event* listen_ev = sink_ ? sink_->video_listening_changed() : nullptr;
     for (uint32_t k = 0; k < m.height && !aborted; ++k) {
       if (listen_ev && !sink_->video_listening()) {
@@ -153,7 +147,7 @@ void OvSensor::run() {
           aborted = true;
           break;
         }
-        while (k < m.height && last_byte(k) < sc_core::sc_time_stamp()) ++k;
+        while (k < m.height && line_start(k) < sc_core::sc_time_stamp()) ++k;
         if (k >= m.height) break;
       }
       VideoLine l;
@@ -164,7 +158,7 @@ void OvSensor::run() {
       l.pclk_hz = m.pclk_hz;
       l.href_active_high = m.href_active_high;
       l.itu656 = m.itu656;
-      if (!wait_until(l.byte_time(line_bytes - 1))) {
+      if (!wait_until(l.href_start)) {
         aborted = true;
         break;
       }

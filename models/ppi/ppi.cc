@@ -1,5 +1,7 @@
 #include "orgsim/models/ppi/ppi.h"
 
+#include <algorithm>
+
 #include "orgsim/bf537.h"
 #include "orgsim/models/common/log.h"
 
@@ -7,6 +9,9 @@ namespace orgsim::models {
 
 namespace {
 constexpr uint32_t kBase = PPI_CONTROL;
+// Bytes handed to DMA at a time: one 32-byte burst of the DMA controller
+// (an assumption standing for the PPI FIFO's drain, docs/timing.md).
+constexpr uint32_t kChunkBytes = 32;
 constexpr uint16_t kErrorBits =
     PPI_LT_ERR_OVR | PPI_LT_ERR_UNDR | PPI_FT_ERR | PPI_OVR | PPI_UNDR | PPI_ERR_DET | PPI_ERR_NCOR;
 }  // namespace
@@ -166,8 +171,8 @@ void Ppi::capture(const VideoLine& l, uint32_t delay, uint32_t count) {
   const bool skip = (c & PPI_SKIP_EN) != 0;
   const bool skip_even = (c & PPI_SKIP_EO) != 0;
   buffer_.clear();
+  sample_index_.clear();
   buffer_.reserve(size_t(count) * (pack ? 1 : 2));
-  uint64_t last = first;
   for (uint32_t k = 0; k < count; ++k) {
     // SKIP_EN drops every other sample: the odd ones (SKIP_EO = 0) or the
     // even ones, counting the first sample of the line as element 0.
@@ -176,18 +181,31 @@ void Ppi::capture(const VideoLine& l, uint32_t delay, uint32_t count) {
     // The sensor drives D[7:0] only; PPI8-15 read as 0.
     const uint8_t sample = i < l.bytes ? l.data[i] : 0;
     buffer_.push_back(sample);
-    if (!pack) buffer_.push_back(0);
-    last = i;
+    sample_index_.push_back(i);
+    if (!pack) {
+      buffer_.push_back(0);
+      sample_index_.push_back(i);
+    }
   }
   if (buffer_.empty()) return;
-  const sc_core::sc_time at = l.byte_time(last);
-  last_sample_ = at;
   ++lines_captured_;
+  // The PPI FIFO drains into DMA while the line comes in: the data goes in
+  // chunks, each when its last sample is in (the line event comes at HREF's
+  // start, so these times lie ahead).
   const uint32_t n = uint32_t(buffer_.size());
-  const uint32_t taken = dma_ ? dma_->dma_receive(buffer_.data(), n, at) : 0;
-  bytes_delivered_ += taken;
-  // Data the DMA channel did not take overflows the PPI FIFO.
-  if (taken < n) raise(PPI_OVR);
+  for (uint32_t from = 0; from < n;) {
+    const uint32_t len = std::min(kChunkBytes, n - from);
+    const sc_core::sc_time at = l.byte_time(sample_index_[from + len - 1]);
+    last_sample_ = at;
+    const uint32_t taken = dma_ ? dma_->dma_receive(buffer_.data() + from, len, at) : 0;
+    bytes_delivered_ += taken;
+    if (taken < len) {
+      // Data the DMA channel did not take overflows the PPI FIFO.
+      raise(PPI_OVR);
+      break;
+    }
+    from += len;
+  }
 }
 
 }  // namespace orgsim::models

@@ -140,7 +140,8 @@ struct Bench : sc_module {
     EXPECT_EQ(rec.lines[1].href_start, f0.vsync_start + pclks(21 * 1568, 24e6));
     EXPECT_EQ(rec.lines[479].href_start, f0.vsync_start + pclks(499 * 1568, 24e6));
     EXPECT_EQ(rec.lines[479].bytes, 1280u);
-    EXPECT_EQ(rec.line_event_time, f0.vsync_start + pclks(499 * 1568 + 1279, 24e6));
+    EXPECT_EQ(rec.line_event_time, rec.lines[479].href_start);  // the event at HREF's start
+    EXPECT_EQ(rec.lines[479].byte_time(1279), f0.vsync_start + pclks(499 * 1568 + 1279, 24e6));
     {
       const std::vector<uint8_t> want = expected_yuv(test_picture(), true);
       std::vector<uint8_t> got;
@@ -180,7 +181,7 @@ struct Bench : sc_module {
     EXPECT_EQ(rec.lines[0].pclk_hz, 12e6);
     EXPECT_EQ(rec.lines[0].href_start, f3.vsync_start + pclks(20 * 1568, 24e6));
     EXPECT_EQ(rec.lines[239].href_start, f3.vsync_start + pclks((20 + 478) * 1568, 24e6));
-    EXPECT_EQ(rec.line_event_time, rec.lines[239].href_start + pclks(639, 12e6));
+    EXPECT_EQ(rec.lines[239].byte_time(639), rec.lines[239].href_start + pclks(639, 12e6));
     {
       // The host's 2x2 box average of the picture, then YUYV.
       const Image small = scale_image(test_picture(), 320, 240);

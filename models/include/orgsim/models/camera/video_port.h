@@ -45,7 +45,8 @@ class VideoSink {
   virtual ~VideoSink() = default;
   // At the start of the VSYNC pulse.
   virtual void video_frame(const VideoFrame& frame) = 0;
-  // At the PCLK edge of the line's last byte.
+  // At HREF's start (the first byte's PCLK edge), with all of the line's
+  // bytes: a receiver times what it does with byte i from byte_time(i).
   virtual void video_line(const VideoLine& line) = 0;
   // False: the receiver ignores lines now (the sensor then skips the
   // conversion of its picture, not its timing).

@@ -53,6 +53,7 @@ class Ppi : public Peripheral, public VideoSink {
   uint32_t lines_ = 0;       // lines of the current frame
   uint32_t prev_total_ = 0;  // ITU-656: lines of the frame being tracked
   std::vector<uint8_t> buffer_;
+  std::vector<uint64_t> sample_index_;  // per byte of buffer_, its sample on the line
   uint64_t lines_captured_ = 0, bytes_delivered_ = 0;
   sc_core::sc_time last_sample_;
   bool noted_tx_ = false, noted_mode_ = false, noted_polarity_ = false, noted_656_ = false,
