@@ -51,6 +51,7 @@ void OvSensor::reset_registers() {
 
 void OvSensor::write_register(uint8_t addr, uint8_t value) {
   if (read_only_[addr]) return;
+  last_write_ = sc_core::sc_time_stamp();
   if (addr == spec_.reset_register && (value & spec_.reset_bit)) {
     // Soft reset: every register to its default; the frame in progress ends
     // and the timing restarts with a new frame.
@@ -138,13 +139,17 @@ void OvSensor::run() {
     const sc_core::sc_event* listen_ev = sink_ ? sink_->video_listening_changed() : nullptr;
     for (uint32_t k = 0; k < m.height && !aborted; ++k) {
       if (listen_ev && !sink_->video_listening()) {
-        // Nobody listens: sleep to the frame's end unless that changes,
-        // then go on with the first line still to come.
-        if (frame_end > sc_core::sc_time_stamp()) {
-          sc_core::wait(frame_end - sc_core::sc_time_stamp(), reset_ev_ | *listen_ev);
-        }
+        // Nobody listens: no events until that changes (or a reset), so an
+        // idle module has nothing pending. Within this frame the lines still
+        // to come are sent; past its end the frames slept through are
+        // counted and the next one starts on time.
+        sc_core::wait(reset_ev_ | *listen_ev);
         if (reset_pending_) {
           aborted = true;
+          break;
+        }
+        if (sc_core::sc_time_stamp() >= frame_end) {
+          slept_past_ = true;
           break;
         }
         while (k < m.height && line_start(k) < sc_core::sc_time_stamp()) ++k;
@@ -183,7 +188,25 @@ void OvSensor::run() {
       l.data = frame_bytes_.data() + size_t(k) * line_bytes;
       sink_->video_line(l);
     }
-    if (aborted || !wait_until(frame_end)) continue;
+    if (aborted) continue;
+    if (slept_past_) {
+      slept_past_ = false;
+      // Frame starts after this one: period P of this frame's mode until the
+      // first start at or after the last register write, the current mode's
+      // from there (intermediate settings while asleep are not replayed).
+      sc_core::sc_time next = frame_end, period = f.period;
+      if (last_write_ > start) {
+        while (next < last_write_) next += period, ++frame_index_;
+        const SensorMode now_mode = mode();
+        period = sc_core::sc_time(
+            std::llround(double(now_mode.frame_clocks()) * 1e12 / now_mode.pixel_clock_hz),
+            sc_core::SC_PS);
+      }
+      while (next < sc_core::sc_time_stamp()) next += period, ++frame_index_;
+      wait_until(next);
+      continue;
+    }
+    wait_until(frame_end);
   }
 }
 

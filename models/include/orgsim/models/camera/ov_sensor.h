@@ -104,6 +104,8 @@ class OvSensor : public sc_core::sc_module, public TwiDevice {
   bool expect_subaddress_ = false;
   sc_core::sc_event reset_ev_;
   bool reset_pending_ = false;
+  bool slept_past_ = false;      // woke after the end of the frame it slept in
+  sc_core::sc_time last_write_;  // of a register (modes latch at frame starts)
   uint64_t frame_index_ = 0;
   // Conversion cache: the last picture converted and how.
   std::vector<uint8_t> frame_bytes_;
