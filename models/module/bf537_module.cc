@@ -5,7 +5,6 @@
 #include "orgsim/bf537.h"
 #include "orgsim/isa/memory.h"
 #include "orgsim/models/common/log.h"
-#include "orgsim/models/common/log.h"
 
 namespace orgsim::models {
 
@@ -278,6 +277,15 @@ void Bf537Module::load_elf(const isa::ElfImage& image, bool virtual_env,
     if (args.empty()) args.push_back("program");
     syscalls_ = std::make_unique<isa::HostSyscalls>(args, std::string());
     syscalls_->attach(cpu);
+  } else {
+    // Bare metal gets its arguments as one string in scratch SRAM with R0
+    // pointing at it, as orgsim-run passes them (and Linux expects from a
+    // boot loader).
+    std::string cmdline;
+    for (size_t k = 1; k < argv.size(); ++k) cmdline += argv[k] + " ";
+    if (cmdline.size() >= BF537_L1_SCRATCH_SIZE) cmdline.resize(BF537_L1_SCRATCH_SIZE - 1);
+    debug_write(BF537_L1_SCRATCH, cmdline.c_str(), uint32_t(cmdline.size() + 1));
+    cpu.s.r(0) = BF537_L1_SCRATCH;
   }
 }
 
