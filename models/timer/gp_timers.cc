@@ -25,6 +25,13 @@ const char* const kNames[GpTimers::kTimers][4] = {
     {"TIMER6_CONFIG", "TIMER6_COUNTER", "TIMER6_PERIOD", "TIMER6_WIDTH"},
     {"TIMER7_CONFIG", "TIMER7_COUNTER", "TIMER7_PERIOD", "TIMER7_WIDTH"},
 };
+// PWM_OUT programming errors (ERR_TYP): PERIOD < 2, then WIDTH 0 or not
+// below PERIOD; a single pulse needs a WIDTH only.
+uint32_t pwm_error(uint32_t period, uint32_t width, bool continuous) {
+  if (!continuous) return width == 0 ? kErrWidth : 0;
+  if (period < 2) return kErrPeriod;
+  return (width == 0 || width >= period) ? kErrWidth : 0;
+}
 }  // namespace
 
 // Register map: ADSP-BF537 Hardware Reference, "General-Purpose Timers"
@@ -163,12 +170,18 @@ void GpTimers::enable(unsigned n, const sc_core::sc_time& at) {
   const uint32_t mode = t.mode & TIMER_TMODE_MASK;
   if (mode == 0) return;  // TMODE 00: reset state, the timer does nothing
   const uint32_t period = t.period->get(), width = t.width->get();
+  uint32_t err = 0;
   if (mode == TMODE_PWM_OUT) {
-    const bool continuous = (t.mode & TIMER_PERIOD_CNT) != 0;
-    if (continuous && period < 2) return error(n, kErrPeriod), update_irq(n);
-    if ((continuous && (width == 0 || width >= period)) || (!continuous && width == 0)) {
-      return error(n, kErrWidth), update_irq(n);
-    }
+    err = pwm_error(period, width, (t.mode & TIMER_PERIOD_CNT) != 0);
+  } else if (mode == TMODE_EXT_CLK && period == 0) {
+    err = kErrPeriod;
+  }
+  if (err) {
+    error(n, err);  // the timer does not start
+    update_irq(n);
+    return;
+  }
+  if (mode == TMODE_PWM_OUT) {
     t.cur_period = period;
     t.cur_width = width;
     t.phase = Phase::Start;
@@ -178,8 +191,7 @@ void GpTimers::enable(unsigned n, const sc_core::sc_time& at) {
     t.event.notify(t.next > stamp ? t.next - stamp : sc_core::SC_ZERO_TIME);
   } else if (mode == TMODE_WDTH_CAP) {
     t.seen_lead = false;
-  } else {  // EXT_CLK
-    if (period == 0) return error(n, kErrPeriod), update_irq(n);
+  } else {
     t.edges = 0;
   }
   t.running = true;
@@ -245,8 +257,8 @@ void GpTimers::process(unsigned n) {
         }
         // PERIOD and WIDTH written during a period take effect at the next.
         const uint32_t period = t.period->get(), width = t.width->get();
-        if (period < 2 || width == 0 || width >= period) {
-          error(n, period < 2 ? kErrPeriod : kErrWidth);
+        if (const uint32_t err = pwm_error(period, width, true)) {
+          error(n, err);
           stop(n, true);
           break;
         }
