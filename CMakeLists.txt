@@ -80,6 +80,13 @@ if(ORGSIM_CROSS)
               --json ${CMAKE_BINARY_DIR}/bench-iss.json
       USES_TERMINAL VERBATIM)
     add_dependencies(bench_iss orgsim-run bfin)
+    # Platform overhead against the ISS alone (docs/performance.md,
+    # "Platform"): `ninja bench_platform`. Not part of `all`, not a test.
+    add_custom_target(bench_platform
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bench-platform
+              --build-dir ${CMAKE_BINARY_DIR} --reps ${ORGSIM_BENCH_REPS}
+      USES_TERMINAL VERBATIM)
+    add_dependencies(bench_platform orgsim-run orgsim bfin)
   endif()
 endif()
 

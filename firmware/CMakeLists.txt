@@ -6,6 +6,10 @@ add_executable(hello.elf apps/hello/hello.c)
 target_compile_options(hello.elf PRIVATE -O2)
 target_link_libraries(hello.elf PRIVATE m)
 
+# The GDB server's batch test (tests/gdb): unoptimised, with debug info.
+add_executable(gdb_target.elf apps/gdb_target/gdb_target.c)
+target_compile_options(gdb_target.elf PRIVATE -O0 -g)
+
 # The vision kernels on the ISS, compared bit for bit with the host build
 # (tests/vision_bfin).
 add_executable(vision_check.elf apps/vision_check/vision_check.c apps/vision_check/vc_suite.c)

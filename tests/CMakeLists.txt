@@ -33,6 +33,15 @@ if(ORGSIM_WITH_SYSTEMC)
   target_link_libraries(models_platform_run PRIVATE orgsim_models)
 endif()
 
+# bfin-elf-gdb (built by tools/bootstrap) against `orgsim run --gdb`.
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
+  add_test(NAME gdb_batch
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gdb/gdb_batch.py
+            $<TARGET_FILE:orgsim> ${ORGSIM_TOOLCHAIN_DIR}/bin/bfin-elf-gdb
+            ${ORGSIM_BFIN_DIR}/firmware/gdb_target.elf)
+  set_tests_properties(gdb_batch PROPERTIES TIMEOUT 300)
+endif()
+
 # Toolchain and bootstrap acceptance.
 add_test(NAME toolchain_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/toolchain_smoke.sh ${ORGSIM_TOOLCHAIN_DIR}
