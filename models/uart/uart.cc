@@ -210,7 +210,8 @@ void Uart::advance(const sc_core::sc_time& t) {
     } else {
       const sc_core::sc_time at = rx_done_;
       rx_busy_ = false;
-      rx_complete(rx_char_);
+      // In loopback the receiver listens to the transmitter, not the pin.
+      if (!(mcr_->get() & UART_MCR_LOOP_ENA)) rx_complete(rx_char_);
       rx_line_free_ = at;
       if (!rx_waiting_.empty()) {
         rx_char_ = rx_waiting_.front();
