@@ -358,6 +358,7 @@ void Emac::tx_thread() {
       f.serialization = ethernet::serialization(frame.size(), mbps);
       f.origin = loopback_origin_;
       ++stats_.tx_frames;
+      if (on_transmit) on_transmit(f);
       if ((op & EMAC_OPMODE_LB) || phy.loopback()) {
         // Internal loopback: TX returns to RX inside the MAC (OPMODE.LB) or
         // in the PHY (BMCR.LOOPBACK); nothing reaches the wire.
@@ -522,11 +523,12 @@ void Emac::receive_frame(const EthFrame& f, sc_core::sc_time t) {
   const bool bad = (status & (EMAC_RX_CRC | EMAC_RX_LONG)) && !(op & EMAC_OPMODE_PBF);
   const bool runt = (status & EMAC_RX_FRAG) && !(op & EMAC_OPMODE_PSF);
   const bool control = (status & EMAC_RX_CTL) && !(flc_->get() & EMAC_FLC_PCF);
-  auto publish = [this](uint32_t s) {
+  auto publish = [this, &f, t](uint32_t s) {
     if (!(s & kRxErrors)) s |= EMAC_RX_OK;
     rx_stat_->set(s);
     rx_stky_->set_bits(s & 0xFFFFF800u);
     update_irq();
+    if (on_receive) on_receive(f, s, t);
     return s;
   };
   if (bad || runt || control) {

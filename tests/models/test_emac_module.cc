@@ -2,7 +2,9 @@
 // Linux's bfin_mac.c does (setup_system_regs, desc_list_init,
 // bfin_mac_hard_start_xmit): internal loopback of frames through DMA
 // channels 2 (TX) and 1 (RX), status words in memory, IRQ_MAC_RX through
-// the RX channel's DMA_DONE. The core is held: the test is the firmware.
+// the RX channel's DMA_DONE; then two modules on an EthernetWire: a frame
+// reaches the other module's EMAC at start + serialization + propagation.
+// The cores are held: the test is the firmware.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -29,18 +31,25 @@ uint32_t dma_reg(unsigned ch, uint32_t off) { return DMA0_BASE + ch * DMA_CHANNE
 struct Bench : sc_module {
   SC_HAS_PROCESS(Bench);
   Bf537Module module{"module"};
+  Bf537Module module2{"module2"};
   MmrInitiator cpu{"cpu"};
+  MmrInitiator cpu2{"cpu2"};
+  EthernetWire wire{"wire", module.emac.port, module2.emac.port};
   bool finished = false;
 
   explicit Bench(sc_module_name n) : sc_module(n) {
     cpu.socket.bind(module.bus.target);
-    module.core.hold();
-    // CCLK 500 MHz, SCLK 100 MHz, as ELF loading presets them.
-    module.pll.preset(20 << PLL_CTL_MSEL_SHIFT, 0x0005);
+    cpu2.socket.bind(module2.bus.target);
+    for (Bf537Module* m : {&module, &module2}) {
+      m->core.hold();
+      // CCLK 500 MHz, SCLK 100 MHz, as ELF loading presets them.
+      m->pll.preset(20 << PLL_CTL_MSEL_SHIFT, 0x0005);
+    }
     SC_THREAD(run);
   }
 
-  uint8_t* host(uint32_t a) { return module.host_pointer(a, 4); }
+  Bf537Module* mod = &module;  // the module host() and desc() work on
+  uint8_t* host(uint32_t a) { return mod->host_pointer(a, 4); }
   void put32(uint32_t a, uint32_t v) { std::memcpy(host(a), &v, 4); }
   void put16(uint32_t a, uint16_t v) { std::memcpy(host(a), &v, 2); }
   uint32_t get32(uint32_t a) {
@@ -142,11 +151,81 @@ struct Bench : sc_module {
     EXPECT_EQ(cpu.read32(EMAC_RXC_OK), 3u);
     EXPECT_EQ(cpu.read32(EMAC_TXC_OK), 3u);
     EXPECT_EQ(cpu.read32(EMAC_RXC_OCTET), 64u + 104u + 1518u);
+    two_modules(frames);
     finished = true;
+  }
+
+  // module sends two frames back to back to module2 over the wire.
+  void two_modules(const std::vector<std::vector<uint8_t>>& frames) {
+    struct Seen {
+      EthFrame frame;
+      sc_time at;
+      uint32_t status;
+    };
+    std::vector<EthFrame> sent;
+    std::vector<Seen> got;
+    module.emac.on_transmit = [&](const EthFrame& f) { sent.push_back(f); };
+    module2.emac.on_receive = [&](const EthFrame& f, uint32_t st, const sc_time& at) {
+      got.push_back({f, at, st});
+    };
+    // module2: station address of the frames, RX ring, receive on.
+    mod = &module2;
+    const std::vector<uint8_t> mac = {0x00, 0xE0, 0x22, 0xFE, 0x00, 0x41};
+    cpu2.write32(EMAC_SYSCTL, EMAC_SYSCTL_RXDWA | 19 << EMAC_SYSCTL_MDCDIV_SHIFT);
+    cpu2.write16(dma_reg(1, DMA_X_COUNT), 0);
+    cpu2.write16(dma_reg(1, DMA_X_MODIFY), 4);
+    cpu2.write32(EMAC_ADDRLO, mac[0] | mac[1] << 8 | mac[2] << 16 | uint32_t(mac[3]) << 24);
+    cpu2.write32(EMAC_ADDRHI, mac[4] | mac[5] << 8);
+    for (unsigned k = 0; k < kRxN; ++k) {
+      desc(rx_a(k), rx_a(k) + 12, rx_data(k), DMAEN | WNR | WDSIZE_32 | kNd6 | FLOW_LARGE);
+      desc(rx_a(k) + 12, rx_a((k + 1) % kRxN), rx_status(k),
+           DMAEN | WNR | WDSIZE_32 | DI_EN | kNd6 | FLOW_LARGE);
+      put32(rx_status(k), 0);
+    }
+    cpu2.write32(dma_reg(1, DMA_NEXT_DESC_PTR), rx_a(0));
+    cpu2.write16(dma_reg(1, DMA_CONFIG), DMAEN | WNR | WDSIZE_32 | kNd6 | FLOW_LARGE);
+    cpu2.write32(EMAC_OPMODE, EMAC_OPMODE_FDMODE | EMAC_OPMODE_PSF | EMAC_OPMODE_RE);
+    // module: frames 0 and 1 of the loopback set again, now to the wire.
+    mod = &module;
+    cpu.write32(EMAC_OPMODE, EMAC_OPMODE_FDMODE | EMAC_OPMODE_TE);
+    for (unsigned k = 0; k < 2; ++k) {
+      put16(tx_packet(k), uint16_t(frames[k].size()));
+      std::memcpy(host(tx_packet(k) + 2), frames[k].data(), frames[k].size());
+      put32(tx_status(k), 0);
+      put16(tx_a(k) + 8, DMAEN | WDSIZE_32 | kNd6 | FLOW_LARGE);
+    }
+    put16(tx_a(2) + 8, WDSIZE_32 | kNd6 | FLOW_LARGE);  // the chain ends here
+    cpu.write32(dma_reg(2, DMA_NEXT_DESC_PTR), tx_a(0));
+    cpu.write16(dma_reg(2, DMA_CONFIG), DMAEN | WDSIZE_32 | kNd6 | FLOW_LARGE);
+    wait(1, SC_MS);
+
+    ASSERT_EQ(sent.size(), 2u);
+    ASSERT_EQ(got.size(), 2u);
+    const sc_time prop = wire.propagation();
+    EXPECT_EQ(prop, sc_time(10, SC_NS));
+    for (unsigned k = 0; k < 2; ++k) {
+      std::vector<uint8_t> on_wire = frames[k];
+      ethernet::append_fcs(on_wire);
+      EXPECT_EQ(sent[k].bytes, on_wire);
+      EXPECT_EQ(sent[k].serialization, sc_time(80, SC_NS) * double(8 + on_wire.size()));
+      // Arrival at module2's EMAC: start + serialization + propagation.
+      EXPECT_EQ(got[k].at, sent[k].start + sent[k].serialization + prop) << "frame " << k;
+      EXPECT_EQ(got[k].status, uint32_t(on_wire.size()) | EMAC_RX_COMP | EMAC_RX_OK | EMAC_RX_TYPE |
+                                   EMAC_RX_ACCEPT);
+      mod = &module2;
+      EXPECT_EQ(get32(rx_status(k)), got[k].status);
+      const uint8_t* p = host(rx_data(k) + 2);
+      EXPECT_EQ(std::vector<uint8_t>(p, p + on_wire.size()), on_wire);
+      mod = &module;
+    }
+    // The second frame waited for the first one's inter-frame gap.
+    EXPECT_EQ(sent[1].start, sent[0].start + sent[0].serialization + sc_time(960, SC_NS));
+    EXPECT_EQ(module2.emac.port.frames_received(), 2u);
+    EXPECT_TRUE(module2.sic.isr() & (1u << IRQ_MAC_RX));
   }
 };
 
-TEST(EmacModule, LinuxStyleLoopbackThroughDma) {
+TEST(EmacModule, LinuxStyleLoopbackThroughDmaAndTwoModulesOnAWire) {
   Bench bench("bench");
   sc_start(5, SC_MS);
   EXPECT_TRUE(bench.finished);

@@ -76,6 +76,13 @@ class Emac : public Peripheral {
   void connect_dma(EmacDma* dma);
   void reset() override;
 
+  // Observers (the organism's trace and pcap writers, tests): a frame
+  // starts its serialization (to the wire, into loopback, or lost without
+  // a link); a frame for this station has been taken in at `at`, with the
+  // RX status word it got (dropped frames too: OK clear).
+  std::function<void(const EthFrame&)> on_transmit;
+  std::function<void(const EthFrame&, uint32_t rx_status, const sc_core::sc_time& at)> on_receive;
+
   // Counts for summaries and tests (not registers).
   struct Stats {
     uint64_t tx_frames = 0;    // serialized (wire, loopback or lost)
