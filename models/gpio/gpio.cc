@@ -1,3 +1,5 @@
+// sc_spawn (a method per connected input pin) needs the dynamic processes.
+#define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "orgsim/models/gpio/gpio.h"
 
 #include <cctype>
@@ -100,6 +102,16 @@ void GpioPort::set_input(unsigned pin, bool level) {
     if (active) latch_ |= bit;
   }
   update();
+}
+
+void GpioPort::connect_input(unsigned pin, const sc_core::sc_signal_in_if<bool>& signal) {
+  sc_core::sc_spawn_options opt;
+  opt.spawn_method();
+  opt.set_sensitivity(&signal.value_changed_event());
+  opt.dont_initialize();
+  const sc_core::sc_signal_in_if<bool>* s = &signal;
+  sc_core::sc_spawn([this, pin, s] { set_input(pin, s->read()); },
+                    (std::string("p") + letter_ + std::to_string(pin) + "_in").c_str(), &opt);
 }
 
 void GpioPort::set_function_enable(uint16_t fer) {

@@ -101,12 +101,12 @@ void GpTimers::connect_wires() {
   }
 }
 
-void GpTimers::connect_input(unsigned n, sc_core::sc_signal<bool>& signal) {
+void GpTimers::connect_input(unsigned n, const sc_core::sc_signal_in_if<bool>& signal) {
   sc_core::sc_spawn_options opt;
   opt.spawn_method();
   opt.set_sensitivity(&signal.value_changed_event());
   opt.dont_initialize();
-  sc_core::sc_signal<bool>* s = &signal;
+  const sc_core::sc_signal_in_if<bool>* s = &signal;
   sc_core::sc_spawn([this, n, s] { input_edge(n, s->read(), sc_core::sc_time_stamp()); },
                     (std::string("tmr") + std::to_string(n) + "_in").c_str(), &opt);
 }

@@ -32,6 +32,9 @@ TEST(Gpio, PortsInterruptsFunctionEnableAndFlashPage) {
   cpu.socket.bind(module.bus.target);
   module.core.hold();  // no firmware: the core stays held
 
+  // PG9 follows a signal (a sensor model's output).
+  sc_signal<bool> sensor("sensor");
+  module.gpio_g.connect_input(9, sensor);
   std::vector<std::pair<unsigned, bool>> g_out;
   module.gpio_g.add_output_listener([&](unsigned pin, bool level) {
     g_out.push_back({pin, level});
@@ -74,6 +77,15 @@ TEST(Gpio, PortsInterruptsFunctionEnableAndFlashPage) {
     EXPECT_EQ(cpu.read16(G + PORTIO_DATA) & 0x4u, 0u);
     module.gpio_g.set_input(2, false);
     EXPECT_EQ(cpu.read16(G + PORTIO_DATA) & 0x4u, 0x4u);
+
+    // A connected signal drives PG9.
+    cpu.write16(G + PORTIO_INEN, 0x020C);
+    sensor.write(true);
+    settle();
+    EXPECT_EQ(cpu.read16(G + PORTIO_DATA) & 0x200u, 0x200u);
+    sensor.write(false);
+    settle();
+    EXPECT_EQ(cpu.read16(G + PORTIO_DATA) & 0x200u, 0u);
 
     // Edge input on pin 3: the rising edge latches until cleared; interrupt
     // A of port G on SIC input 27 (shared with port F), B on 28.

@@ -13,7 +13,8 @@
 // interrupts too.
 //
 // Host side: outputs are observable through listeners (pin, level) and
-// driven(); inputs are set from C++ with set_input().
+// driven(); inputs are set from C++ with set_input() or follow a signal
+// (connect_input()).
 #pragma once
 
 #include <functional>
@@ -35,6 +36,8 @@ class GpioPort : public Peripheral {
   char letter() const { return letter_; }
   // The level an external circuit drives on `pin` (0-15).
   void set_input(unsigned pin, bool level);
+  // `pin` follows a signal of another model (elaboration only).
+  void connect_input(unsigned pin, const sc_core::sc_signal_in_if<bool>& signal);
   // Pins this port drives, and their levels (1 = high).
   uint16_t driven() const { return dir() & ~fer_; }
   bool output(unsigned pin) const { return (driven() & latch_ & (1u << pin)) != 0; }

@@ -7,7 +7,7 @@
 // cycle; COUNTER reads are computed from the access time.
 //
 // The PWM outputs are sc_signal<bool>s a motor model can read. The TMRx
-// inputs are connectable: connect_input() wires any sc_signal<bool> (another
+// inputs are connectable: connect_input() wires any bool signal (another
 // timer's PWM output, a sensor model) and drive_input() sets a level from
 // C++. On the chip these connections go through the pin multiplexer
 // (PORTx_FER, PORT_MUX) and a board connection; the property `wires`
@@ -35,7 +35,7 @@ class GpTimers : public Peripheral {
   std::array<IrqLine, kTimers> irq;
 
   // The TMRn input follows `signal` (elaboration only).
-  void connect_input(unsigned n, sc_core::sc_signal<bool>& signal);
+  void connect_input(unsigned n, const sc_core::sc_signal_in_if<bool>& signal);
   // Drives the TMRn input to `level` at the current simulated time.
   void drive_input(unsigned n, bool level);
 
