@@ -90,7 +90,17 @@ SensorMode OvSensor::mode() const {
     m.pclk_hz = m.pixel_clock_hz / divider;
   }
   if (line_tp_override_.get()) m.line_clocks = uint32_t(line_tp_override_.get() * 2);
-  if (frame_lines_override_.get()) m.frame_lines = uint32_t(frame_lines_override_.get());
+  if (frame_lines_override_.get()) {
+    // The vertical layout (VSYNC, first HREF, active lines) scales with the
+    // frame, so that the active lines stay inside it.
+    const uint32_t lines = std::max<uint32_t>(2, uint32_t(frame_lines_override_.get()));
+    const double scale = double(lines) / m.frame_lines;
+    auto scaled = [&](uint32_t v) { return std::max<uint32_t>(1, uint32_t(v * scale)); };
+    m.vsync_lines = scaled(m.vsync_lines);
+    m.first_active_line = std::min(scaled(m.first_active_line), lines - 1);
+    m.array_lines = std::min(scaled(m.array_lines), lines - m.first_active_line);
+    m.frame_lines = lines;
+  }
   return m;
 }
 

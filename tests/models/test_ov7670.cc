@@ -84,12 +84,16 @@ struct Recorder : VideoSink {
 struct Bench : sc_module {
   SC_HAS_PROCESS(Bench);
   Ov7670 camera;
-  Recorder rec;
+  Ov7670 fast;  // PCLK and frame geometry set by properties
+  Recorder rec, fast_rec;
   bool done = false;
 
   explicit Bench(sc_module_name n)
-      : sc_module(n), camera("camera", std::make_unique<StillSource>()) {
+      : sc_module(n),
+        camera("camera", std::make_unique<StillSource>()),
+        fast("fast", std::make_unique<StillSource>()) {
     camera.connect(&rec);
+    fast.connect(&fast_rec);
     SC_THREAD(run);
   }
 
@@ -227,12 +231,23 @@ struct Bench : sc_module {
     EXPECT_EQ(f7.vsync_start, t);
     EXPECT_EQ(f7.period, sc_time(33320, SC_US));
     EXPECT_EQ(f7.active_lines, 480u);
+    // Property overrides (bench.fast.*): pixel clock 12 MHz, 100 pixel
+    // times per line, 100 lines: a frame of 100 x 200 / 12 MHz.
+    ASSERT_GE(fast_rec.frames.size(), 2u);
+    EXPECT_EQ(fast_rec.frames[0].period, pclks(100 * 200, 12e6));
+    EXPECT_EQ(fast_rec.frames[1].vsync_start, pclks(100 * 200, 12e6));
+    EXPECT_EQ(fast_rec.frames[0].total_lines, 100u);
+    // The vertical layout scales with it: VSYNC 3 x 100/510 -> 1 line.
+    EXPECT_EQ(fast_rec.frames[0].vsync_end, pclks(200, 12e6));
     done = true;
     sc_stop();
   }
 };
 
 TEST(Ov7670, RegistersFrameTimingAndYuv) {
+  PropertyStore::global().set("bench.fast.pclk", "12MHz");
+  PropertyStore::global().set("bench.fast.line_tp", "100");
+  PropertyStore::global().set("bench.fast.frame_lines", "100");
   Bench bench("bench");
   sc_start(sc_time(2, SC_SEC));
   EXPECT_TRUE(bench.done);
