@@ -68,8 +68,10 @@ def check_pll_change(out, code):
         want = cycles / cclk * sclk
         expect(want <= ticks <= want + 40,
                f"{phase}: {ticks} SCLK ticks, expected {want:.0f} to {want + 40:.0f}")
-    expect(abs(rows["boot"][2] - rows["csel1"][2]) <= 4 and
-           abs(rows["boot"][2] - rows["msel10"][2]) <= 4, "cycle counts differ between phases")
+    # The same cycles at every clock, up to an instruction-cache miss on the
+    # way back from the loop (the first run).
+    expect(abs(rows["boot"][2] - rows["csel1"][2]) <= 100 and
+           abs(rows["boot"][2] - rows["msel10"][2]) <= 100, "cycle counts differ between phases")
     t = {p: rows[p][3] / rows[p][1] for p in rows}
     for p in ("csel1", "msel10"):
         ratio = t[p] / t["boot"]

@@ -76,10 +76,16 @@ int main(void) {
   printf("wdog: expired after %lu us\n",
          (unsigned long)((wdog_cycles - w0 + rt_cclk_hz() / 2000000) / (rt_cclk_hz() / 1000000)));
 
+  /* The event enable is written while the prescaler is still off (every
+   * RTC clock a tick, so the write lands within 31 us); the events before
+   * the 1 Hz ticks start are discarded. */
   rtc_irq_enable(RTC_SECOND_EVENT);
-  rtc_clear_events(RTC_SECOND_EVENT);
   rt_irq_attach(IRQ_RTC, on_rtc, 0);
   rtc_enable();
+  const uint32_t imask = rt_irq_save();
+  rtc_clear_events(RTC_SECOND_EVENT);
+  rtc_seconds_seen = 0;
+  rt_irq_restore(imask);
   wait_for(&rtc_seconds_seen, 1);
   const uint32_t s0 = rtc_seconds(), c0 = rt_cycles();
   wait_for(&rtc_seconds_seen, 3);
