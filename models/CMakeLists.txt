@@ -30,6 +30,10 @@ add_library(orgsim_models STATIC
   emac/emac.cc
   dma/dma.cc
   module/bf537_module.cc
+  spi/spi.cc
+  spi/spi_flash.cc
+  bootrom/ldr.cc
+  bootrom/boot_rom.cc
   wdog/watchdog.cc
   rtc/rtc.cc
   gpio/gpio.cc

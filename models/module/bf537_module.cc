@@ -41,6 +41,9 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       twi("twi", clocks, twi_bus),
       ppi("ppi", clocks),
       emac("emac", clocks),
+      spi("spi", clocks, spi_bus),
+      spi_flash("spi_flash"),
+      bootrom("bootrom", this, core, spi, ebiu, boot_rom.data(), BF537_BOOTROM_BASE),
       boot_preset_(this, "boot_preset", true,
                    "ELF loading programs PLL and SDRAM as the boot loader would"),
       camera_sensor_(this, "camera.sensor", std::string("ov7670"),
@@ -77,7 +80,10 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       [this](uint32_t addr, unsigned bytes, bool write, bool fill, const sc_core::sc_time& at) {
         return ebiu.core_latency(addr, bytes, write, fill, at);
       });
-  core.on_idle = [this] { pll.core_idle(); };
+  core.on_idle = [this] {
+    pll.core_idle();
+    bootrom.core_idle();
+  };
   pll.wakeup_irq.connect(&sic, IRQ_PLL_WAKEUP);
   // Bus masters other than the core write RAM behind its decoded code.
   for (Ram* r : {&l1_code, &l1_code_cache, &l1_data_a, &l1_data_b, &scratch}) {
@@ -119,6 +125,42 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
   bus.map(emac.socket, emac.base(), emac.size(), emac.name());
   emac.connect_dma(&emac_dma_);
   emac.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, Emac::kStatusIrqSource);
+  wire_spi_and_boot();
+}
+
+// SPI on IRQ_SPI and DMA channel 7 (PMAP SPI), the serial flash on
+// SPISSEL1 (PF10, the select the SPI master boot uses), and the boot ROM's
+// writes into memory.
+void Bf537Module::wire_spi_and_boot() {
+  bus.map(spi.socket, spi.base(), spi.size(), spi.name());
+  spi.irq.connect(&sic, IRQ_SPI);
+  spi.connect_dma(&dma);
+  spi_bus.attach(1, &spi_flash);
+  bootrom.spi_device_size = spi_flash.size();
+  bootrom.write_memory = [this](uint32_t addr, const uint8_t* data, uint32_t len) {
+    return debug_write(addr, data, len);
+  };
+}
+
+void Bf537Module::boot(const std::vector<uint8_t>& ldr_image) {
+  const uint32_t len = uint32_t(ldr_image.size());
+  switch (bootrom.mode()) {
+    case BootRom::Mode::Spi:
+      if (ldr_image.size() > spi_flash.size() || !spi_flash.write(0, ldr_image.data(), len)) {
+        throw std::invalid_argument("the boot image (" + std::to_string(ldr_image.size()) +
+                                    " bytes) does not fit the 4 MB serial flash");
+      }
+      break;
+    case BootRom::Mode::Flash:
+    case BootRom::Mode::Bypass:
+      if (ldr_image.size() > Ebiu::kFlashWindow) {
+        throw std::invalid_argument("the boot image (" + std::to_string(ldr_image.size()) +
+                                    " bytes) does not fit the 2 MB flash window");
+      }
+      std::memcpy(ebiu.flash(), ldr_image.data(), len);
+      break;
+  }
+  bootrom.arm();
 }
 
 // TWI, PPI and camera (docs/platform.md, "Camera", "PPI", "TWI"): the

@@ -30,6 +30,9 @@
 #include "orgsim/models/ppi/ppi.h"
 #include "orgsim/models/ppi/ppi_dma.h"
 #include "orgsim/models/sic/sic.h"
+#include "orgsim/models/bootrom/boot_rom.h"
+#include "orgsim/models/spi/spi.h"
+#include "orgsim/models/spi/spi_flash.h"
 #include "orgsim/models/twi/twi.h"
 #include "orgsim/models/timer/gp_timers.h"
 #include "orgsim/models/uart/uart.h"
@@ -83,6 +86,17 @@ class Bf537Module : public sc_core::sc_module {
   // The PPI's source on the shared peripheral error input (UARTs 5/6, EMAC 4).
   static constexpr unsigned kPpiErrorIrqSource = 3;
   Emac emac;
+  // SPI with the M25P32-style serial flash on SPISSEL1 (the SRV-1's boot
+  // flash), and the boot ROM that reads an LDR stream from it or from the
+  // parallel flash per module.bmode (docs/platform.md "SPI", "Boot ROM").
+  SpiBus spi_bus;
+  Spi spi;
+  SpiFlash spi_flash;
+  BootRom bootrom;
+  // Boots through the boot ROM instead of loading an ELF: the LDR stream
+  // goes into the flash module.bmode selects (spi: the serial flash, flash:
+  // the parallel flash from offset 0). Throws when it does not fit.
+  void boot(const std::vector<uint8_t>& ldr_image);
 
  private:
   Property<bool> boot_preset_;
@@ -92,6 +106,7 @@ class Bf537Module : public sc_core::sc_module {
   EmacDmaPort emac_dma_{dma};
   Property<std::string> flash_page_pin_;
   void wire_system_peripherals();
+  void wire_spi_and_boot();
   std::unique_ptr<isa::ElfImage> elf_;
   std::unique_ptr<isa::HostSyscalls> syscalls_;
 };
