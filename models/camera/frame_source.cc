@@ -58,8 +58,12 @@ class ImageListSource : public FrameSource {
  public:
   explicit ImageListSource(std::vector<std::string> files) : files_(std::move(files)) {
     for (const std::string& f : files_) {
-      if (!cv::haveImageReader(f))
-        throw std::runtime_error("camera source: cannot read image " + f);
+      if (!std::filesystem::is_regular_file(f)) {
+        throw std::runtime_error("camera source: no such file " + f);
+      }
+      if (!cv::haveImageReader(f)) {
+        throw std::runtime_error("camera source: not an image OpenCV reads: " + f);
+      }
     }
     // Decode the first now: a corrupt file fails before the simulation.
     cv::Mat m = cv::imread(files_[0], cv::IMREAD_COLOR);
