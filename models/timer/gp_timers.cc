@@ -52,27 +52,45 @@ GpTimers::GpTimers(sc_core::sc_module_name name, Clocks& clocks)
     t.counter = &regs_.add({kNames[n][1], o + TIMER_COUNTER, 4, 0, Access::ReadOnly});
     t.period = &regs_.add({kNames[n][2], o + TIMER_PERIOD, 4, 0});
     t.width = &regs_.add({kNames[n][3], o + TIMER_WIDTH, 4, 0});
-    t.counter->on_read = [this, n] { return counter_at(n, now()); };
+    t.counter->on_read = [this, n] {
+      catch_up();
+      return counter_at(n, now());
+    };
+    // A new PERIOD/WIDTH applies from the next period: periods that ended
+    // before the access (on the initiator's clock) used the old value.
+    for (Register* r : {t.period, t.width}) {
+      r->on_raw_write = [this, r](uint32_t v) {
+        catch_up();
+        r->set(v);
+      };
+    }
   }
   enable_ = &regs_.add({"TIMER_ENABLE", TIMER_ENABLE - kBase, 2, 0, Access::ReadWrite, 0x00FF});
   Register& dis = regs_.add({"TIMER_DISABLE", TIMER_DISABLE - kBase, 2, 0});
   status_ = &regs_.add({"TIMER_STATUS", TIMER_STATUS - kBase, 4, 0});
+  status_->on_read = [this] {
+    catch_up();
+    return status_->get();
+  };
   enable_->on_raw_write = [this](uint32_t v) {
+    catch_up();
     for (unsigned n = 0; n < kTimers; ++n) {
       if (v & (1u << n)) enable(n, now());
     }
   };
   dis.on_read = [this] { return enable_->get(); };
   dis.on_raw_write = [this](uint32_t v) {
+    catch_up();
     for (unsigned n = 0; n < kTimers; ++n) {
       if (v & (1u << n)) disable(n);
     }
   };
   status_->on_raw_write = [this](uint32_t v) {
+    catch_up();
     for (unsigned n = 0; n < kTimers; ++n) {
       const uint32_t w1c = TIMER_STATUS_TIMIL(n) | TIMER_STATUS_TOVF(n);
       status_->clear_bits(v & w1c);
-      if ((v & TIMER_STATUS_TRUN(n)) && t_[n].running) stop(n, true);
+      if ((v & TIMER_STATUS_TRUN(n)) && t_[n].running) stop(n, true, now());
       update_irq(n);
     }
   };
@@ -187,8 +205,6 @@ void GpTimers::enable(unsigned n, const sc_core::sc_time& at) {
     t.phase = Phase::Start;
     t.next = align(at);
     t.stop_requested = false;
-    const sc_core::sc_time stamp = sc_core::sc_time_stamp();
-    t.event.notify(t.next > stamp ? t.next - stamp : sc_core::SC_ZERO_TIME);
   } else if (mode == TMODE_WDTH_CAP) {
     t.seen_lead = false;
   } else {
@@ -197,6 +213,7 @@ void GpTimers::enable(unsigned n, const sc_core::sc_time& at) {
   t.running = true;
   enable_->set_bits(1u << n);
   status_->set_bits(TIMER_STATUS_TRUN(n));
+  schedule(n);
 }
 
 void GpTimers::disable(unsigned n) {
@@ -208,42 +225,51 @@ void GpTimers::disable(unsigned n) {
   if ((t.mode & TIMER_TMODE_MASK) == TMODE_PWM_OUT) {
     t.stop_requested = true;
   } else {
-    stop(n, false);
+    stop(n, false, now());
   }
 }
 
-void GpTimers::stop(unsigned n, bool clear_enable) {
+void GpTimers::stop(unsigned n, bool clear_enable, const sc_core::sc_time& at) {
   Timer& t = t_[n];
-  t.counter->set(counter_at(n, now()));
+  t.counter->set(counter_at(n, at));
   t.running = false;
   t.phase = Phase::Idle;
   t.stop_requested = false;
   status_->clear_bits(TIMER_STATUS_TRUN(n));
   if (clear_enable) enable_->clear_bits(1u << n);
-  if (t.out) {
-    t.out = false;
-    t.event.notify(sc_core::SC_ZERO_TIME);  // run() drives the pin
-  }
+  set_out(n, false, at);
+  schedule(n);
 }
 
-void GpTimers::process(unsigned n) {
+// The output changes at `at`: the pin follows at that kernel time.
+void GpTimers::set_out(unsigned n, bool level, const sc_core::sc_time& at) {
   Timer& t = t_[n];
-  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  t.out = level;
+  const bool pin = level && !(t.mode & TIMER_OUT_DIS);
+  if (pin == t.pin) return;
+  t.pin = pin;
+  t.pin_edges.push_back({at, pin});
+}
+
+// The PWM_OUT state machine up to `until` (the kernel's time, or an
+// initiator's local time ahead of it).
+void GpTimers::advance(unsigned n, const sc_core::sc_time& until) {
+  Timer& t = t_[n];
   const bool hi = asserted_level(n);
-  while (t.running && t.phase != Phase::Idle && t.next <= stamp) {
+  while (t.running && t.phase != Phase::Idle && t.next <= until) {
+    const sc_core::sc_time at = t.next;
     switch (t.phase) {
       case Phase::Start:
-        t.period_start = t.next;
-        t.out = hi;
+        t.period_start = at;
+        set_out(n, hi, at);
         t.phase = Phase::Width;
         t.next = t.period_start + clocks_.sclks(t.cur_width);
         break;
       case Phase::Width:
-        t.out = !hi;
+        set_out(n, !hi, at);
         if (!(t.mode & TIMER_PERIOD_CNT)) {  // single pulse: done
           interrupt(n);
-          stop(n, true);
-          t.out = false;
+          stop(n, true, at);
           break;
         }
         t.phase = Phase::Rest;
@@ -252,20 +278,20 @@ void GpTimers::process(unsigned n) {
       case Phase::Rest: {
         interrupt(n);
         if (t.stop_requested) {
-          stop(n, false);
+          stop(n, false, at);
           break;
         }
         // PERIOD and WIDTH written during a period take effect at the next.
         const uint32_t period = t.period->get(), width = t.width->get();
         if (const uint32_t err = pwm_error(period, width, true)) {
           error(n, err);
-          stop(n, true);
+          stop(n, true, at);
           break;
         }
         t.cur_period = period;
         t.cur_width = width;
-        t.period_start = t.next;
-        t.out = hi;
+        t.period_start = at;
+        set_out(n, hi, at);
         t.phase = Phase::Width;
         t.next = t.period_start + clocks_.sclks(t.cur_width);
         break;
@@ -273,10 +299,48 @@ void GpTimers::process(unsigned n) {
       case Phase::Idle: break;
     }
   }
-  const bool pin = t.out && !(t.mode & TIMER_OUT_DIS);
-  if (pwm_out[n].read() != pin) pwm_out[n].write(pin);
-  if (t.running && t.phase != Phase::Idle) t.event.notify(t.next - stamp);
   update_irq(n);
+}
+
+void GpTimers::catch_up() {
+  const sc_core::sc_time t = now();
+  for (unsigned n = 0; n < kTimers; ++n) {
+    if (t_[n].running && t_[n].phase != Phase::Idle && t_[n].next <= t) {
+      advance(n, t);
+      schedule(n);
+    }
+  }
+}
+
+// The next kernel instant timer n needs: its next state change or the next
+// queued pin edge.
+void GpTimers::schedule(unsigned n) {
+  Timer& t = t_[n];
+  bool any = false;
+  sc_core::sc_time when;
+  if (t.running && t.phase != Phase::Idle) {
+    when = t.next;
+    any = true;
+  }
+  if (!t.pin_edges.empty() && (!any || t.pin_edges.front().first < when)) {
+    when = t.pin_edges.front().first;
+    any = true;
+  }
+  if (!any) return;
+  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  t.event.notify(when > stamp ? when - stamp : sc_core::SC_ZERO_TIME);
+}
+
+void GpTimers::process(unsigned n) {
+  Timer& t = t_[n];
+  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  advance(n, stamp);
+  while (!t.pin_edges.empty() && t.pin_edges.front().first <= stamp) {
+    const bool level = t.pin_edges.front().second;
+    t.pin_edges.pop_front();
+    if (pwm_out[n].read() != level) pwm_out[n].write(level);
+  }
+  schedule(n);
 }
 
 void GpTimers::run() {
@@ -326,7 +390,7 @@ void GpTimers::input_edge(unsigned n, bool level, const sc_core::sc_time& at) {
 
 void GpTimers::reset() {
   for (unsigned n = 0; n < kTimers; ++n) {
-    if (t_[n].running) stop(n, true);
+    if (t_[n].running) stop(n, true, now());
   }
   Peripheral::reset();
   for (unsigned n = 0; n < kTimers; ++n) update_irq(n);

@@ -50,7 +50,7 @@ TEST(GpTimers, PwmCaptureExtClkSinglePulseAndErrors) {
   // TMR2 and TMR4 inputs.
   timers.connect_input(4, timers.pwm_out[0]);
 
-  std::vector<std::pair<uint64_t, bool>> edges0, edges3, edges6;
+  std::vector<std::pair<uint64_t, bool>> edges0, edges3, edges6, edges7;
   auto monitor = [](sc_signal<bool>& s, std::vector<std::pair<uint64_t, bool>>& log) {
     sc_spawn_options o;
     o.spawn_method();
@@ -61,6 +61,7 @@ TEST(GpTimers, PwmCaptureExtClkSinglePulseAndErrors) {
   monitor(timers.pwm_out[0], edges0);
   monitor(timers.pwm_out[3], edges3);
   monitor(timers.pwm_out[6], edges6);
+  monitor(timers.pwm_out[7], edges7);
 
   auto stimulus = [&] {
     const uint32_t pwm = TMODE_PWM_OUT | TIMER_PULSE_HI | TIMER_PERIOD_CNT | TIMER_IRQ_ENA;
@@ -169,6 +170,29 @@ TEST(GpTimers, PwmCaptureExtClkSinglePulseAndErrors) {
     EXPECT_FALSE(timers.running(6));
     wait(ps(1000 * kSclk));
     EXPECT_FALSE(cpu.read32(TIMER_STATUS) & TIMER_STATUS_TIMIL(6));
+
+    // A decoupled initiator ahead of the kernel (a core within its quantum)
+    // sees timer 7's period end and COUNTER on its own clock; the pin still
+    // changes at the exact kernel times.
+    cpu.write16(reg(7, TIMER_CONFIG), pwm);
+    cpu.write32(reg(7, TIMER_PERIOD), 100);
+    cpu.write32(reg(7, TIMER_WIDTH), 50);
+    const uint64_t t7 = now_ps();
+    cpu.write16(TIMER_ENABLE, 0x80);
+    EXPECT_FALSE(cpu.read32(TIMER_STATUS, ps(100 * kSclk - 1)) & TIMER_STATUS_TIMIL(7));
+    EXPECT_TRUE(cpu.read32(TIMER_STATUS, ps(100 * kSclk)) & TIMER_STATUS_TIMIL(7));
+    EXPECT_EQ(cpu.read32(reg(7, TIMER_COUNTER), ps(160 * kSclk)), 61u);
+    EXPECT_TRUE(edges7.empty());  // the kernel is still at t7
+    wait(ps(170 * kSclk));
+    cpu.write32(TIMER_STATUS, TIMER_STATUS_TRUN(7) | TIMER_STATUS_TIMIL(7));
+    settle();
+    const std::vector<std::pair<uint64_t, bool>> expect7 = {
+        {t7, true},
+        {t7 + 50 * kSclk, false},
+        {t7 + 100 * kSclk, true},
+        {t7 + 150 * kSclk, false},
+    };
+    EXPECT_EQ(edges7, expect7);
 
     // Every edge of timer 0 at its exact time.
     const std::vector<std::pair<uint64_t, bool>> expect0 = {

@@ -4,7 +4,11 @@
 // (period and width of the TMRx input) and EXT_CLK (edges of the input),
 // all counting SCLK cycles. Event-driven: the model computes the time of the
 // next output edge or interrupt and sleeps until then, never ticking per
-// cycle; COUNTER reads are computed from the access time.
+// cycle. PWM_OUT state (TIMIL, TRUN, COUNTER, the period reload) is brought
+// up to the accessing initiator's local time on every register access, as a
+// core running ahead of the kernel sees it; the output pin itself changes at
+// the exact kernel times of its edges (a queue of edges), so that what reads
+// the pin (a capture timer, a motor model) stays exact.
 //
 // The PWM outputs are sc_signal<bool>s a motor model can read. The TMRx
 // inputs are connectable: connect_input() wires any bool signal (another
@@ -18,6 +22,8 @@
 #pragma once
 
 #include <array>
+#include <deque>
+#include <utility>
 
 #include "orgsim/models/common/irq.h"
 #include "orgsim/models/common/peripheral.h"
@@ -60,7 +66,9 @@ class GpTimers : public Peripheral {
     sc_core::sc_time period_start, next;
     uint32_t cur_period = 0, cur_width = 0;
     bool stop_requested = false;
-    bool out = false;
+    bool out = false;  // the timer's output (before OUT_DIS)
+    bool pin = false;  // the pin level of the last queued edge
+    std::deque<std::pair<sc_core::sc_time, bool>> pin_edges;  // not yet on the signal
     // WDTH_CAP, EXT_CLK
     bool in = false;
     bool seen_lead = false;
@@ -72,7 +80,11 @@ class GpTimers : public Peripheral {
 
   void enable(unsigned n, const sc_core::sc_time& t);
   void disable(unsigned n);
-  void stop(unsigned n, bool clear_enable);
+  void stop(unsigned n, bool clear_enable, const sc_core::sc_time& at);
+  void set_out(unsigned n, bool level, const sc_core::sc_time& at);
+  void advance(unsigned n, const sc_core::sc_time& until);
+  void catch_up();
+  void schedule(unsigned n);
   void error(unsigned n, uint32_t err_typ);
   void interrupt(unsigned n);
   void run();
