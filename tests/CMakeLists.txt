@@ -153,6 +153,12 @@ endif()
 # float and, with the cross build, the library against libgcc's soft float.
 add_subdirectory(fastfp)
 
+# The firmware runtime's examples on the modelled BF537 (tests/firmware,
+# docs/firmware.md "Examples").
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
+  add_subdirectory(firmware)
+endif()
+
 # Trace baselines of the SURF ladder (traces/, `orgsim trace check`).
 if(ORGSIM_CROSS)
   add_subdirectory(trace)
