@@ -272,6 +272,7 @@ struct Bench : sc_module {
     bad_fcs();
     wire_timing();
     equal_times();
+    faults();
     finished = true;
   }
 
@@ -598,6 +599,46 @@ struct Bench : sc_module {
     mdio_write_reg(b.bus, 1, 0, 0x3100);
   }
 
+  // --- link down (the organism's fault), RX overrun, DMA direction error ----
+  void faults() {
+    auto f = make_frame(kMacA, kMacB, 0x0800, 46, 30);
+    // b's cable out: its frame is lost in the PHY; TX still completes.
+    const uint64_t got_before = a.emac.port.frames_received();
+    b.emac.phy.set_cable(false);
+    send_b_to_a(f);
+    EXPECT_EQ(b.emac.stats().tx_lost, 1u);
+    EXPECT_EQ(b.tx_status(0), EMAC_TX_COMP | EMAC_TX_OK | 64u << EMAC_TX_FRLEN_SHIFT);
+    EXPECT_EQ(a.emac.port.frames_received(), got_before);
+    b.emac.phy.set_cable(true);
+    // a's link down: the frame reaches its port, the PHY drops it.
+    a.emac.phy.set_cable(false);
+    wait(1, SC_MS);  // b's autonegotiation
+    ASSERT_TRUE(b.emac.phy.link_up());
+    const uint64_t delivered = a.emac.stats().rx_frames;
+    send_b_to_a(f);
+    EXPECT_EQ(a.emac.stats().rx_no_link, 1u);
+    EXPECT_EQ(a.emac.stats().rx_frames, delivered);
+    a.emac.phy.set_cable(true);
+    wait(1, SC_MS);
+    // No RX work unit ready (the channel stopped): lost with DMAO.
+    a.dma.ch[DMA_PMAP_EMAC_RX].active = false;
+    const uint32_t ovf = a.bus.r(EMAC_RXC_DMAOVF);
+    send_b_to_a(f);
+    EXPECT_EQ(a.bus.r(EMAC_RX_STAT),
+              64u | EMAC_RX_COMP | EMAC_RX_DMAO | EMAC_RX_TYPE | EMAC_RX_ACCEPT);
+    EXPECT_EQ(a.bus.r(EMAC_RXC_DMAOVF), ovf + 1);
+    EXPECT_EQ(a.emac.stats().rx_overruns, 1u);
+    // TX channel running a memory-write unit where a frame belongs.
+    b.bus.w(EMAC_SYSTAT, 0xFF);
+    b.dma.put_desc(kTxRegion, kTxRegion, kTxRegion + 32, kRxA);
+    b.dma.start(DMA_PMAP_EMAC_TX, kTxRegion);
+    wait(1, SC_US);
+    EXPECT_TRUE(b.bus.r(EMAC_SYSTAT) & EMAC_SYSTAT_TXDMAERR);
+    EXPECT_TRUE(b.irq.level[IRQ_PERIPHERAL_ERROR]);
+    b.bus.w(EMAC_SYSTAT, EMAC_SYSTAT_TXDMAERR);
+    EXPECT_FALSE(b.irq.level[IRQ_PERIPHERAL_ERROR]);
+  }
+
   // --- frames meeting at one port at the same time: (end, origin) order ------
   void equal_times() {
     auto f1 = on_wire(make_frame(kMacA, kMacB, 0x0800, 50, 20));
@@ -610,6 +651,7 @@ struct Bench : sc_module {
     wait(50, SC_US);
     EXPECT_EQ(a.rx_bytes(rx_next, f2.size()), f2) << "y_port first";
     EXPECT_EQ(a.rx_bytes(rx_next + 1, f1.size()), f1);
+    rx_next += 2;
   }
 };
 
