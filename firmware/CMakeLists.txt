@@ -45,7 +45,7 @@ set_target_properties(vision_bench.elf PROPERTIES LINK_DEPENDS ${ORGSIM_VB_DIR}/
 # run --firmware` (tests/firmware).
 add_subdirectory(runtime)
 foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_capture
-                periph_check)
+                periph_check rt_fault)
   orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
 endforeach()
 
@@ -69,3 +69,12 @@ target_compile_options(fastfp_bench.elf PRIVATE -O2)
 target_link_libraries(fastfp_bench.elf PRIVATE orgsim_fastfp)
 add_executable(fastfp_bench_libgcc.elf ${ORGSIM_FFP_DIR}/fastfp_bench.c)
 target_compile_options(fastfp_bench_libgcc.elf PRIVATE -O2)
+
+# An LDR init block (firmware/boot, `orgsim ldr --init`, docs/platform.md
+# "Boot ROM and LDR streams"): the SDRAM set-up the boot ROM calls before it
+# loads the application's SDRAM blocks; linked alone at 0xFFA00000.
+add_executable(boot_sdram_init.elf boot/sdram_init.c)
+target_compile_options(boot_sdram_init.elf PRIVATE -O2)
+target_include_directories(boot_sdram_init.elf PRIVATE ${ORGSIM_SOURCE_DIR}/isa/include)
+target_link_options(boot_sdram_init.elf PRIVATE -nostdlib -nostartfiles -Wl,-Ttext=0xFFA00000
+                    -Wl,-e,_sdram_init)

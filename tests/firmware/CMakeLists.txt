@@ -11,6 +11,7 @@ function(orgsim_firmware_test example)
 endfunction()
 
 orgsim_firmware_test(rt_hello)
+orgsim_firmware_test(rt_fault)
 orgsim_firmware_test(pll_change)
 orgsim_firmware_test(mdma_list)
 # Timer 0's output wired to timer 1's input, as on the carrier board.

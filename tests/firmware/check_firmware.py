@@ -158,7 +158,23 @@ def check_periph_check(out, code):
     expect("done" in got, "no 'periph: done'")
 
 
+def check_rt_fault(out, code):
+    expect(code == 0x70, f"exit code {code}, expected 0x70 (unexpected exception)")
+    m = re.search(r"main at 0x([0-9a-f]{8})", out)
+    expect(m, "no 'main at' line")
+    main_addr = int(m.group(1), 16)
+    r = re.search(r"\*\*\* unexpected exception: EXCAUSE 0x([0-9a-f]{8}) RETX 0x([0-9a-f]{8}) "
+                  r"SEQSTAT 0x([0-9a-f]{8})", out)
+    expect(r, "no exception report")
+    excause, retx, seqstat = (int(g, 16) for g in r.groups())
+    expect(excause == 0x24, f"EXCAUSE 0x{excause:x}, expected 0x24 (misaligned data access)")
+    expect(seqstat & 0x3F == 0x24, f"SEQSTAT 0x{seqstat:x} does not hold EXCAUSE 0x24")
+    expect(0 <= retx - main_addr < 256, f"RETX 0x{retx:08x} is not in main (0x{main_addr:08x})")
+    expect("still running" not in out, "execution went on after the fault")
+
+
 CHECKS = {
+    "rt_fault": check_rt_fault,
     "periph_check": check_periph_check,
     "camera_capture": check_camera_capture,
     "pwm_capture": check_pwm_capture,
