@@ -11,6 +11,13 @@ function(orgsim_firmware_test example)
 endfunction()
 
 orgsim_firmware_test(rt_hello)
+# The same from the chip's reset state (no loader set-up: PLL at MSEL 10,
+# SDRAM controller off): the runtime's own PLL relock and SDRAM start-up.
+add_test(NAME firmware_rt_hello_cold_boot
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py
+          --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/rt_hello.elf
+          --example rt_hello --set module.boot_preset=false)
+set_tests_properties(firmware_rt_hello_cold_boot PROPERTIES TIMEOUT 300)
 orgsim_firmware_test(rt_fault)
 orgsim_firmware_test(pll_change)
 orgsim_firmware_test(mdma_list)
