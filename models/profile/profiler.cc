@@ -104,7 +104,10 @@ void Profiler::take(const sc_core::sc_time& now) {
 
 void Profiler::sample() {
   take(sc_core::sc_time_stamp());
-  if (!module_.core.finished()) tick_.notify(window_.get());
+  // The profiler alone must not keep a simulation alive: when nothing else
+  // is scheduled, nothing can happen any more (a core idle for ever), and
+  // the kernel is left to run out of events.
+  if (!module_.core.finished() && sc_core::sc_pending_activity()) tick_.notify(window_.get());
 }
 
 void Profiler::flush() {

@@ -13,3 +13,16 @@ foreach(case ${ORGSIM_ROBUSTNESS_CASES})
             --orgsim-run $<TARGET_FILE:orgsim-run> ${case})
   set_tests_properties(robustness_${case} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# `orgsim run --firmware` on bad input: the same promise for the platform.
+if(ORGSIM_WITH_SYSTEMC)
+  set(ORGSIM_PLATFORM_ROBUSTNESS_CASES
+    missing_file truncated_header unknown_option unknown_property bad_property_value bad_until
+    missing_camera_source illegal_instruction double_fault idle_forever)
+  foreach(case ${ORGSIM_PLATFORM_ROBUSTNESS_CASES})
+    add_test(NAME platform_robustness_${case}
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_platform_robustness.py
+              --orgsim $<TARGET_FILE:orgsim> ${case})
+    set_tests_properties(platform_robustness_${case} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
