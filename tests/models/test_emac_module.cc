@@ -152,7 +152,69 @@ struct Bench : sc_module {
     EXPECT_EQ(cpu.read32(EMAC_TXC_OK), 3u);
     EXPECT_EQ(cpu.read32(EMAC_RXC_OCTET), 64u + 104u + 1518u);
     two_modules(frames);
+    uboot_style();
     finished = true;
+  }
+
+  // U-Boot's bfin_mac.c layout (ADI_ETHER_BUFFER: two NDSIZE 5 descriptors,
+  // FrmData, pNext, pPrev, IPHdrChksum, IPPayloadChksum, StatusWord) with
+  // RXDWA | RXCKS, TX status descriptor FLOW stop, in internal loopback.
+  void uboot_style() {
+    mod = &module;
+    // bfin_EMAC_halt, then bfin_EMAC_init.
+    cpu.write32(EMAC_OPMODE, 0);
+    cpu.write16(dma_reg(1, DMA_CONFIG), 0);
+    cpu.write16(dma_reg(2, DMA_CONFIG), 0);
+    cpu.write32(EMAC_SYSCTL,
+                EMAC_SYSCTL_RXDWA | EMAC_SYSCTL_RXCKS | 19 << EMAC_SYSCTL_MDCDIV_SHIFT);
+    const uint32_t rxb = BF537_L1_DATA_B + 0x3000, rxf = rxb + 44;
+    const uint32_t txb = BF537_L1_DATA_A + 0x3000, txf = txb + 44;
+    const uint16_t nd5 = 5 << NDSIZE_SHIFT;
+    desc(rxb, rxb + 12, rxf, DMAEN | WNR | WDSIZE_32 | nd5 | FLOW_LARGE);
+    desc(rxb + 12, rxb, rxb + 36, DMAEN | WNR | WDSIZE_32 | DI_EN | nd5 | FLOW_LARGE);
+    put32(rxb + 24, rxf);
+    put32(rxb + 36, 0);
+    put32(rxb + 40, 0);
+    desc(txb, txb + 12, txf, DMAEN | WDSIZE_32 | nd5 | FLOW_LARGE);
+    desc(txb + 12, txb, txb + 40, DMAEN | WNR | WDSIZE_32 | DI_EN);
+    put32(txb + 40, 0);
+    cpu.write16(dma_reg(1, DMA_IRQ_STATUS), DMA_DONE | DMA_ERR);
+    cpu.write32(dma_reg(1, DMA_NEXT_DESC_PTR), rxb);
+    cpu.write16(dma_reg(1, DMA_CONFIG), DMAEN | WNR | WDSIZE_32 | nd5 | FLOW_LARGE);
+    cpu.write32(EMAC_OPMODE, EMAC_OPMODE_ASTP | EMAC_OPMODE_FDMODE | EMAC_OPMODE_PSF |
+                                 EMAC_OPMODE_RE | EMAC_OPMODE_LB);
+    // bfin_EMAC_send: an IPv4 frame to ourselves.
+    const std::vector<uint8_t> mac = {0x00, 0xE0, 0x22, 0xFE, 0x00, 0x41};
+    std::vector<uint8_t> f(mac);
+    f.insert(f.end(), mac.begin(), mac.end());
+    f.insert(f.end(), {0x08, 0x00, 0x45, 0x00, 0x00, 0x56, 0x12, 0x34, 0x00, 0x00, 0x40,
+                       0x11, 0x00, 0x00, 0xC0, 0xA8, 0x00, 0x29, 0xC0, 0xA8, 0x00, 0x2A});
+    while (f.size() < 100) f.push_back(uint8_t(f.size() * 3));
+    put16(txf, uint16_t(f.size()));
+    std::memcpy(host(txf + 2), f.data(), f.size());
+    cpu.write32(dma_reg(2, DMA_NEXT_DESC_PTR), txb);
+    cpu.write16(dma_reg(2, DMA_CONFIG), DMAEN | WDSIZE_32 | nd5 | FLOW_LARGE);
+    cpu.write32(EMAC_OPMODE, cpu.read32(EMAC_OPMODE) | EMAC_OPMODE_TE);
+    wait(100, SC_US);
+
+    std::vector<uint8_t> w = f;
+    ethernet::append_fcs(w);
+    const uint32_t n = uint32_t(w.size());
+    EXPECT_EQ(get32(txb + 40) & EMAC_TX_COMP, EMAC_TX_COMP) << "bfin_EMAC_send polls TX_COMP";
+    const uint32_t st = get32(rxb + 40);
+    EXPECT_EQ(st, n | EMAC_RX_COMP | EMAC_RX_OK | EMAC_RX_TYPE | EMAC_RX_ACCEPT);
+    // bfin_EMAC_recv: length = FRLEN - 4 bytes at FrmData->Dest (FrmData + 2).
+    const uint8_t* p = host(rxf + 2);
+    EXPECT_EQ(std::vector<uint8_t>(p, p + (st & EMAC_RX_FRLEN_MASK) - 4), f);
+    uint32_t hs = 0, ps = 0;
+    for (size_t i = 14; i < 34; i += 2) hs += w[i] | w[i + 1] << 8;
+    for (size_t i = 34; i < n; i += 2) ps += w[i] | (i + 1 < n ? w[i + 1] << 8 : 0);
+    while (hs >> 16) hs = (hs & 0xFFFF) + (hs >> 16);
+    while (ps >> 16) ps = (ps & 0xFFFF) + (ps >> 16);
+    EXPECT_EQ(get32(rxb + 36), hs | ps << 16) << "IPHdrChksum, IPPayloadChksum";
+    EXPECT_TRUE(cpu.read16(dma_reg(1, DMA_IRQ_STATUS)) & DMA_DONE);
+    EXPECT_TRUE(cpu.read16(dma_reg(2, DMA_IRQ_STATUS)) & DMA_DONE) << "TX status DI_EN";
+    EXPECT_FALSE(cpu.read16(dma_reg(2, DMA_IRQ_STATUS)) & DMA_RUN) << "FLOW stop";
   }
 
   // module sends two frames back to back to module2 over the wire.
@@ -222,6 +284,8 @@ struct Bench : sc_module {
     EXPECT_EQ(sent[1].start, sent[0].start + sent[0].serialization + sc_time(960, SC_NS));
     EXPECT_EQ(module2.emac.port.frames_received(), 2u);
     EXPECT_TRUE(module2.sic.isr() & (1u << IRQ_MAC_RX));
+    module.emac.on_transmit = nullptr;  // they refer to this frame's locals
+    module2.emac.on_receive = nullptr;
   }
 };
 
