@@ -45,7 +45,7 @@ set_target_properties(vision_bench.elf PROPERTIES LINK_DEPENDS ${ORGSIM_VB_DIR}/
 # run --firmware` (tests/firmware).
 add_subdirectory(runtime)
 foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_capture
-                periph_check rt_fault)
+                periph_check rt_fault spi_flash)
   orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
 endforeach()
 

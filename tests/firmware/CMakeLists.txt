@@ -25,6 +25,8 @@ orgsim_firmware_test(mdma_list)
 orgsim_firmware_test(pwm_capture --set "module.timers.wires=0>1")
 orgsim_firmware_test(emac_loopback)
 orgsim_firmware_test(periph_check --until 5s)
+# Any file will do as the serial flash's contents; the host reads the same.
+orgsim_firmware_test(spi_flash --flash-image ${PROJECT_SOURCE_DIR}/docs/firmware.md)
 
 # The camera example needs one still picture (every frame the same) and
 # the host's conversion of it.

@@ -173,7 +173,19 @@ def check_rt_fault(out, code):
     expect("still running" not in out, "execution went on after the fault")
 
 
+def check_spi_flash(out, code, image):
+    expect(code == 0, f"exit code {code}")
+    got = lines_with(out, "spi:")
+    expect("flash id 202016 status 00" in got, "M25P32 JEDEC ID 20 20 16 / status 00 not read")
+    data = open(image, "rb").read()
+    want = "read 4096 bytes at 0x1000 crc32 %08x" % zlib.crc32(
+        (data + b"\xff" * 0x2000)[0x1000:0x2000])
+    expect(want in got, f"expected 'spi: {want}' (the image's bytes)")
+    expect("page program status 00, 0 bytes differ" in got, "page program read back differs")
+
+
 CHECKS = {
+    "spi_flash": check_spi_flash,
     "rt_fault": check_rt_fault,
     "periph_check": check_periph_check,
     "camera_capture": check_camera_capture,
@@ -194,11 +206,15 @@ def main():
     ap.add_argument("--until", default="2s")
     ap.add_argument("--camera", help="still picture for the camera (orgsim run --camera)")
     ap.add_argument("--camera-expect", help="camera_expect: the host's checksum of the picture")
+    ap.add_argument("--flash-image", help="file for the serial flash (module.spi_flash.image)")
     args = ap.parse_args()
     cmd = [args.orgsim, "run", "--firmware", args.elf, "--until", args.until]
     for s in args.set:
         cmd += ["--set", s]
     extra = ()
+    if args.flash_image:
+        cmd += ["--set", "module.spi_flash.image=" + args.flash_image]
+        extra = (args.flash_image,)
     if args.camera:
         cmd += ["--camera", args.camera]
         host = subprocess.run([args.camera_expect, args.camera, "320", "240"],

@@ -73,3 +73,21 @@ void spi_flash_read(unsigned ssel, uint32_t addr, void *buf, uint32_t len) {
   for (uint32_t k = 0; k < len; ++k) out[k] = spi_xfer(0);
   spi_deselect(ssel);
 }
+
+uint8_t spi_flash_program_page(unsigned ssel, uint32_t addr, const void *data, uint32_t len) {
+  const uint8_t *in = (const uint8_t *)data;
+  spi_select(ssel);
+  spi_xfer(0x06); /* WREN */
+  spi_deselect(ssel);
+  spi_select(ssel);
+  spi_xfer(0x02); /* PP */
+  spi_xfer((uint8_t)(addr >> 16));
+  spi_xfer((uint8_t)(addr >> 8));
+  spi_xfer((uint8_t)addr);
+  for (uint32_t k = 0; k < len && k < 256; ++k) spi_xfer(in[k]);
+  spi_deselect(ssel); /* programming starts at the rising select */
+  uint8_t s;
+  while ((s = spi_flash_status(ssel)) & 0x01) {
+  }
+  return s;
+}

@@ -19,5 +19,8 @@ void spi_disable(void);
 uint32_t spi_flash_read_id(unsigned ssel);
 void spi_flash_read(unsigned ssel, uint32_t addr, void *buf, uint32_t len);
 uint8_t spi_flash_status(unsigned ssel);
+/* WREN, PP (up to 256 bytes within one page) and a wait until WIP clears;
+ * returns the final status register. */
+uint8_t spi_flash_program_page(unsigned ssel, uint32_t addr, const void *data, uint32_t len);
 
 #endif /* ORGSIM_RT_SPI_H */
