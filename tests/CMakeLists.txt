@@ -163,3 +163,8 @@ endif()
 if(ORGSIM_CROSS)
   add_subdirectory(trace)
 endif()
+
+# Booting an LDR stream through the boot ROM model (tests/boot).
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
+  add_subdirectory(boot)
+endif()

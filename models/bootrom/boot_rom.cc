@@ -84,7 +84,8 @@ void BootRom::fail(const std::string& why) {
 }
 
 bool BootRom::read(uint8_t* out, uint32_t n) {
-  const uint32_t device = mode_ == Mode::Spi ? spi_device_size : Ebiu::kFlashWindow;
+  uint32_t device = mode_ == Mode::Spi ? spi_device_size : Ebiu::kFlashWindow;
+  if (image_size && image_size < device) device = image_size;
   if (cursor_ > device || n > device - cursor_) return false;
   if (mode_ == Mode::Spi) {
     // Each byte is one 8-bit word through the SPI controller: 8 SCK periods.
@@ -158,6 +159,8 @@ void BootRom::start_program(uint32_t address) {
   started_ = true;
   start_address_ = address;
   start_time_ = sc_core::sc_time_stamp();
+  log_info(this, std::to_string(blocks_) + " blocks loaded, " + std::to_string(init_calls_) +
+                     " init call(s); the program starts at " + hex(address));
   core_.release();
 }
 
@@ -172,6 +175,11 @@ bool BootRom::run_stream() {
       return false;
     }
     const ldr::BlockHeader h = ldr::parse_header(raw);
+    if (h.address == 0xFFFFFFFFu && h.count == 0xFFFFFFFFu && h.flags == 0xFFFF) {
+      fail("block " + std::to_string(n) + ": erased flash (all 0xFF) at offset " + hex(at) +
+           " where its header should be: the stream has no FINAL block");
+      return false;
+    }
     const std::string where = "block " + std::to_string(n) + " at offset " + hex(at) + " (" +
                               hex(h.address) + ", " + std::to_string(h.count) + " bytes, flags " +
                               ldr::flag_names(h.flags) + ")";
@@ -207,7 +215,7 @@ bool BootRom::run_stream() {
       }
       payload.resize(h.count);
       if (!read(payload.data(), h.count)) {
-        fail(where + ": the stream ends inside the block");
+        fail(where + ": the block runs past the end of the boot image");
         return false;
       }
       if (!write_memory || !write_memory(h.address, payload.data(), h.count)) {

@@ -160,6 +160,7 @@ void Bf537Module::boot(const std::vector<uint8_t>& ldr_image) {
       std::memcpy(ebiu.flash(), ldr_image.data(), len);
       break;
   }
+  bootrom.image_size = len;
   bootrom.arm();
 }
 

@@ -25,5 +25,6 @@ int cmd_bench(int argc, char** argv);         // bench_vision.cc
 int cmd_bench_vision(int argc, char** argv);  // bench_vision.cc
 int cmd_trace(int argc, char** argv);         // trace.cc
 int cmd_run_module(int argc, char** argv);    // run_module.cc: orgsim run --firmware
+int cmd_ldr(int argc, char** argv);           // ldr.cc: orgsim ldr ELF -o IMAGE.ldr
 
 }  // namespace orgsim::cli

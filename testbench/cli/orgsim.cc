@@ -27,6 +27,10 @@ constexpr const char* kUsage =
     "      [--timing on|off] [--camera SOURCE] [--set KEY=VALUE]... [--list-properties]\n"
     "                 run one BF537 module (core, memories, peripherals) on the\n"
     "                 SystemC platform (`orgsim run --help`)\n"
+    "  run --boot IMAGE.ldr [--bmode spi|flash|bypass] [run options]\n"
+    "                 the module boots through its boot ROM from an LDR stream\n"
+    "  ldr FILE.elf -o IMAGE.ldr [--init INIT.elf] [--flash-width 8|16]\n"
+    "                 write an LDR boot stream for the BF537 boot ROM\n"
     "  run [--environment virtual|operating] [--sandbox DIR] [--max-insns N]\n"
     "      [--trace FILE] [--timing on|off] [--stats] [--cpu-mhz MHZ]\n"
     "      [--caches auto|mmr|all|off] prog.elf [args...]\n"
@@ -56,7 +60,8 @@ int cmd_run(int argc, char** argv) {
   for (int k = 0; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--") break;
-    if (a == "--firmware" || a.rfind("--firmware=", 0) == 0 || a == "--list-properties") {
+    if (a == "--firmware" || a.rfind("--firmware=", 0) == 0 || a == "--list-properties" ||
+        a == "--boot" || a.rfind("--boot=", 0) == 0) {
       return cmd_run_module(argc, argv);
     }
   }
@@ -126,6 +131,7 @@ int main(int argc, char** argv) {
   if (cmd == "demo") return cmd_demo(argc - 2, argv + 2);
   if (cmd == "bench") return cmd_bench(argc - 2, argv + 2);
   if (cmd == "trace") return cmd_trace(argc - 2, argv + 2);
+  if (cmd == "ldr") return cmd_ldr(argc - 2, argv + 2);
   std::fprintf(stderr, "orgsim: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
   return 125;
 }

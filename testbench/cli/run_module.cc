@@ -35,6 +35,10 @@ constexpr const char* kRunUsage =
     "Runs one BF537 module on the SystemC platform.\n"
     "  --firmware FILE.elf   the program (bare metal on the firmware runtime, or a\n"
     "                        plain -msim program whose system calls the host serves)\n"
+    "  --boot IMAGE.ldr      instead of --firmware: the LDR stream goes into the flash\n"
+    "                        and the boot ROM loads it (`orgsim ldr` makes one)\n"
+    "  --bmode spi|flash|bypass\n"
+    "                        the boot mode pins (module.bmode, default spi)\n"
     "  --environment auto|operating|virtual\n"
     "                        auto: operating when the ELF links firmware/runtime\n"
     "                        (symbol _orgsim_runtime_version), else virtual\n"
@@ -54,6 +58,7 @@ void on_sigint(int) { g_interrupted = 1; }
 
 struct RunOptions {
   std::string firmware;
+  std::string boot;
   std::string environment = "auto";
   std::string until;
   std::string out_dir;
@@ -90,6 +95,16 @@ bool parse(int argc, char** argv, RunOptions* o) {
     if (a == "--firmware") {
       if (!need()) return false;
       o->firmware = value;
+    } else if (a == "--boot") {
+      if (!need()) return false;
+      o->boot = value;
+    } else if (a == "--bmode") {
+      if (!need()) return false;
+      if (value != "spi" && value != "flash" && value != "bypass") {
+        std::fprintf(stderr, "orgsim run: --bmode takes spi, flash or bypass\n");
+        return false;
+      }
+      props.set("module.bmode", value);
     } else if (a == "--environment") {
       if (!need()) return false;
       if (value != "auto" && value != "operating" && value != "virtual") {
@@ -141,8 +156,12 @@ bool parse(int argc, char** argv, RunOptions* o) {
       return false;
     }
   }
-  if (o->firmware.empty() && !o->list_properties) {
+  if (o->firmware.empty() && o->boot.empty() && !o->list_properties) {
     std::fprintf(stderr, "orgsim run: no --firmware given\n");
+    return false;
+  }
+  if (!o->firmware.empty() && !o->boot.empty()) {
+    std::fprintf(stderr, "orgsim run: --firmware and --boot exclude each other\n");
     return false;
   }
   return true;
@@ -199,6 +218,20 @@ int cmd_run_module(int argc, char** argv) {
       return isa::kExitLoad;
     }
   }
+  std::vector<uint8_t> boot_image;
+  if (!opt.boot.empty()) {
+    std::FILE* f = std::fopen(opt.boot.c_str(), "rb");
+    if (!f) {
+      std::fprintf(stderr, "orgsim run: cannot read the boot image %s\n", opt.boot.c_str());
+      return isa::kExitLoad;
+    }
+    uint8_t buf[65536];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+      boot_image.insert(boot_image.end(), buf, buf + n);
+    }
+    std::fclose(f);
+  }
   sc_core::sc_time until = sc_core::SC_ZERO_TIME;
   if (!opt.until.empty()) {
     try {
@@ -245,9 +278,14 @@ int cmd_run_module(int argc, char** argv) {
   std::vector<std::string> program_argv{opt.firmware};
   for (const std::string& a : opt.program_args) program_argv.push_back(a);
   try {
-    module->load_elf(image, virtual_env, program_argv);
+    if (!opt.boot.empty()) {
+      module->boot(boot_image);
+    } else {
+      module->load_elf(image, virtual_env, program_argv);
+    }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "orgsim run: %s: %s\n", opt.firmware.c_str(), e.what());
+    std::fprintf(stderr, "orgsim run: %s: %s\n",
+                 (opt.boot.empty() ? opt.firmware : opt.boot).c_str(), e.what());
     return isa::kExitLoad;
   }
   profiler->start();
@@ -327,7 +365,12 @@ int cmd_run_module(int argc, char** argv) {
     std::fprintf(stderr, "  insn: %s\n", module->core.describe_pc(pc).c_str());
     std::fputs(module->core.register_dump().c_str(), stderr);
   };
-  if (!failure.empty()) {
+  if (!module->bootrom.error().empty()) {
+    std::fprintf(stderr, "orgsim run: %s: boot failed: %s\n", opt.boot.c_str(),
+                 module->bootrom.error().c_str());
+    status = models::BootRom::kBootErrorExit;
+    end = "boot failed";
+  } else if (!failure.empty()) {
     std::fprintf(stderr, "orgsim run: simulation error: %s\n", failure.c_str());
     report_fault("stopped", cpu.pc());
     status = isa::kExitTrap;

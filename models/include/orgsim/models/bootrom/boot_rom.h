@@ -47,6 +47,9 @@ class BootRom : public sc_core::sc_module {
   std::function<bool(uint32_t addr, const uint8_t* data, uint32_t len)> write_memory;
   // Serial flash contents, for the end of the SPI stream (its size).
   uint32_t spi_device_size = 4u << 20;
+  // Length of the stream written into the device (0: the whole device): a
+  // block beyond it is reported as running past the image.
+  uint32_t image_size = 0;
 
   // Boot at the start of simulation instead of an ELF load: holds the core
   // until the program starts. Call before sc_start.
