@@ -40,6 +40,19 @@ Ebiu::Ebiu(sc_core::sc_module_name name, Clocks& clocks)
     if (v & 1) regs_[EBIU_SDSTAT - kBase].clear_bits(EBIU_SDSTAT_SDRS);
     reconfigure();
   };
+  // SDGCTL.SRFS puts the SDRAM into self-refresh and SDSTAT.SDSRA reports
+  // it (boot code waits for SDSRA before a PLL change); clearing SRFS leaves
+  // it. The entry is taken as immediate (no access in flight is modelled);
+  // accesses during self-refresh are not refused.
+  regs_[EBIU_SDGCTL - kBase].on_write = [this](uint32_t, uint32_t v) {
+    Register& stat = regs_[EBIU_SDSTAT - kBase];
+    if (v & EBIU_SDGCTL_SRFS) {
+      stat.set_bits(EBIU_SDSTAT_SDSRA);
+    } else {
+      stat.clear_bits(EBIU_SDSTAT_SDSRA);
+    }
+    reconfigure();
+  };
   const uint64_t size = sdram_size_.get().bytes;
   if (size < (1u << 20) || size > (512u << 20) || (size & (size - 1))) {
     throw std::invalid_argument(sdram_size_.key() +
