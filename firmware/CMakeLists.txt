@@ -48,6 +48,10 @@ foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_c
                 periph_check rt_fault spi_flash)
   orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
 endforeach()
+# rt_hello again with SDRAM write-through in the data cache (runtime.ld's
+# __rt_dcache_policy switch).
+orgsim_bare_app(rt_hello_wt.elf apps/rt_hello/rt_hello.c)
+target_link_options(rt_hello_wt.elf PRIVATE -Wl,--defsym=__rt_dcache_policy=1)
 
 # orgsim_fastfp (firmware/lib/fastfp) before the ladder, whose step 2 links it.
 add_subdirectory(lib/fastfp)

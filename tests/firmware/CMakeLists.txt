@@ -18,6 +18,12 @@ add_test(NAME firmware_rt_hello_cold_boot
           --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/rt_hello.elf
           --example rt_hello --set module.boot_preset=false)
 set_tests_properties(firmware_rt_hello_cold_boot PROPERTIES TIMEOUT 300)
+# With the SDRAM pages write-through (DCPLB WT) instead of write-back.
+add_test(NAME firmware_rt_hello_write_through
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py
+          --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/rt_hello_wt.elf
+          --example rt_hello)
+set_tests_properties(firmware_rt_hello_write_through PROPERTIES TIMEOUT 300)
 orgsim_firmware_test(rt_fault)
 orgsim_firmware_test(pll_change)
 orgsim_firmware_test(mdma_list)
