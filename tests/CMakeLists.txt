@@ -159,9 +159,21 @@ if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
   add_subdirectory(firmware)
 endif()
 
-# Trace baselines of the SURF ladder (traces/, `orgsim trace check`).
+# Trace baselines of the SURF ladder and the vision benchmark (traces/,
+# `orgsim trace check`).
 if(ORGSIM_CROSS)
   add_subdirectory(trace)
+endif()
+
+# The mutation check (docs/testing.md): mutates a copy of the committed tree one
+# change at a time and shows that a test fails for each. Slow (a full build and
+# several rebuilds), so registered only on request.
+option(ORGSIM_MUTATION_CHECK "Register the slow mutation_check CTest (docs/testing.md)" OFF)
+if(ORGSIM_MUTATION_CHECK AND ORGSIM_CROSS AND Python3_FOUND)
+  add_test(NAME mutation_check
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/mutation-check
+            --work ${CMAKE_CURRENT_BINARY_DIR}/mutation --toolchain ${ORGSIM_TOOLCHAIN_DIR})
+  set_tests_properties(mutation_check PROPERTIES LABELS slow TIMEOUT 7200)
 endif()
 
 # Booting an LDR stream through the boot ROM model (tests/boot).

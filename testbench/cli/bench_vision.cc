@@ -44,8 +44,9 @@ constexpr const char* kBenchUsage =
     "  --json FILE         also write the results as JSON\n"
     "  --list              list the kernels and exit\n"
     "\n"
-    "Exit status: 0; 1 when the firmware failed or printed no measurement;\n"
-    "125 bad command line; 126 firmware not found.\n";
+    "Exit status: 0; 1 when the firmware failed, printed no measurement or a\n"
+    "kernel returned an error (status != 0: the row is still printed); 125 bad\n"
+    "command line; 126 firmware not found.\n";
 
 // The thesis' per-frame times measured on the BF537 at 500 MHz
 // (/work/shared/reference/figures.md section 3, from thesis Ch. 4). A yardstick
@@ -293,7 +294,14 @@ int cmd_bench_vision(int argc, char** argv) {
     std::fprintf(f, "\n  ]\n}\n");
     std::fclose(f);
   }
-  return 0;
+  int failed = 0;
+  for (const BenchRow& r : rows) {
+    if (r.rc == 0) continue;
+    std::fprintf(stderr, "orgsim bench vision: %s %s %s returned status %d\n", r.kernel.c_str(),
+                 r.size.c_str(), r.placement.c_str(), r.rc);
+    ++failed;
+  }
+  return failed ? 1 : 0;
 }
 
 int cmd_bench(int argc, char** argv) {

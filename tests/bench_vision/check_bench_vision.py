@@ -6,6 +6,12 @@ the simulated cycle counts are deterministic (identical in both runs, outputs
 too), plausible (> 0, the 320x240 frame costs more than the 160x120 one), that
 the L1 placement is measured where the frame fits and reported as skipped where
 it does not, and that the thesis column shows the figure of figures.md 3.
+
+A kernel that returns an error must make the command fail: orgsim-run behind a
+wrapper (ORGSIM_RUN) that rewrites one kernel's status to -3 (OSV_ERR_SIZE);
+`orgsim bench vision` and `orgsim trace record --bench vision` must exit 1 and
+name the kernel. (The timing baseline of the kernels is traces/vision_bench.trace,
+checked by trace_check_vision_bench.)
 """
 import argparse
 import json
@@ -36,6 +42,28 @@ def bench(orgsim, json_path):
         return out, json.load(f)
 
 
+def kernel_error(orgsim, work):
+    real = os.path.join(os.path.dirname(os.path.abspath(orgsim)), "..", "isa", "orgsim-run")
+    wrapper = os.path.join(work, "orgsim-run-rc")
+    with open(wrapper, "w") as f:
+        f.write("#!/bin/sh\n\"%s\" \"$@\" | sed 's/^vb sobel \\(.*\\) rc 0 /vb sobel \\1 rc -3 /'\n"
+                "exit 0\n" % os.path.normpath(real))
+    os.chmod(wrapper, 0o755)
+    env = dict(os.environ, ORGSIM_RUN=wrapper)
+    args = ["--kernels", "sobel", "--sizes", "160x120", "--placement", "sdram"]
+    p = subprocess.run([orgsim, "bench", "vision"] + args, capture_output=True, text=True,
+                       timeout=600, env=env)
+    if p.returncode != 1 or "sobel 160x120 sdram returned status -3" not in p.stderr or \
+            "(kernel status != 0)" not in p.stdout:
+        fail(f"a kernel error should make bench vision exit 1 (got {p.returncode}):\n"
+             f"{p.stdout}\n{p.stderr}")
+    p = subprocess.run([orgsim, "trace", "record", "--bench", "vision"] + args +
+                       ["--out", os.path.join(work, "rc.trace")], capture_output=True, text=True,
+                       timeout=600, env=env)
+    if p.returncode != 1 or "kernel sobel.160x120.sdram returned status -3" not in p.stderr:
+        fail(f"a kernel error should make trace record exit 1 (got {p.returncode}): {p.stderr}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--orgsim", required=True)
@@ -55,6 +83,8 @@ def main():
     rc, _, _ = run(a.orgsim, ["bench", "vision", "--frobnicate"])
     if rc != 125:
         fail(f"a bad option should exit 125 (got {rc})")
+
+    kernel_error(a.orgsim, a.work)
 
     out1, j1 = bench(a.orgsim, os.path.join(a.work, "run1.json"))
     out2, j2 = bench(a.orgsim, os.path.join(a.work, "run2.json"))

@@ -1,28 +1,39 @@
-# Trace baselines of the SURF ladder (traces/README.md): for every committed
-# traces/surf_stepN.trace,
-#   trace_check_stepN      `orgsim trace check` reruns the step on orgsim-run
+# Trace baselines (traces/README.md): for every committed traces/surf_stepN.trace
+# (the SURF ladder; tests named stepN) and traces/vision_bench.trace (the
+# vision benchmark; tests named vision_bench),
+#   trace_check_X          `orgsim trace check` reruns the program on orgsim-run
 #                          and compares with the baseline (fails on a stage
-#                          slower beyond the tolerance or a changed output);
-#                          saves what it recorded
-#   trace_rerecord_stepN   that recording equals the baseline byte for byte
+#                          slower beyond the tolerance, a stage missing or new,
+#                          a changed output or setting, an expectation not
+#                          met); saves what it recorded
+#   trace_rerecord_X       that recording equals the baseline byte for byte
 #                          (same build and settings: a deterministic trace)
-#   trace_perturbed_stepN  check fails against doctored copies of the baseline
-#                          (a stage's cycles halved, an output digest changed)
-#                          and passes within the tolerance (check_perturbed.sh)
+#   trace_perturbed_X      check fails against doctored copies of the baseline
+#                          and of the recording and passes within the tolerance
+#                          (check_perturbed.sh)
 # The first needs the cross build; the others reuse its recording.
-file(GLOB ORGSIM_TRACE_BASELINES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/traces/surf_step*.trace)
+file(GLOB ORGSIM_TRACE_BASELINES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/traces/surf_step*.trace
+     ${PROJECT_SOURCE_DIR}/traces/vision_bench*.trace)
 foreach(baseline ${ORGSIM_TRACE_BASELINES})
   get_filename_component(name ${baseline} NAME_WE)
-  string(REPLACE "surf_step" "" n ${name})
+  string(REPLACE "surf_step" "step" n ${name})
   set(saved ${CMAKE_CURRENT_BINARY_DIR}/${name}.trace)
-  add_test(NAME trace_check_step${n}
+  add_test(NAME trace_check_${n}
     COMMAND $<TARGET_FILE:orgsim> trace check ${baseline} --bfin-dir ${ORGSIM_BFIN_DIR} --save ${saved})
-  add_test(NAME trace_rerecord_step${n}
+  add_test(NAME trace_rerecord_${n}
     COMMAND ${CMAKE_COMMAND} -E compare_files ${baseline} ${saved})
-  add_test(NAME trace_perturbed_step${n}
+  add_test(NAME trace_perturbed_${n}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_perturbed.sh $<TARGET_FILE:orgsim> ${baseline} ${saved}
-            ${CMAKE_CURRENT_BINARY_DIR}/perturbed_step${n})
+            ${CMAKE_CURRENT_BINARY_DIR}/perturbed_${n})
   # the float step runs ~2 minutes of host time, twice side by side
-  set_tests_properties(trace_check_step${n} PROPERTIES TIMEOUT 1200 FIXTURES_SETUP trace_step${n})
-  set_tests_properties(trace_rerecord_step${n} trace_perturbed_step${n} PROPERTIES FIXTURES_REQUIRED trace_step${n})
+  set_tests_properties(trace_check_${n} PROPERTIES TIMEOUT 1200 FIXTURES_SETUP trace_${n})
+  set_tests_properties(trace_rerecord_${n} trace_perturbed_${n} PROPERTIES FIXTURES_REQUIRED trace_${n})
 endforeach()
+
+# A statistic orgsim-run does not print is an error of `trace record`, not a
+# 0: orgsim-run behind a filter that drops its `instructions` line
+# (ORGSIM_RUN), on one small vision-bench kernel.
+add_test(NAME trace_record_missing_stat
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_missing_stat.sh $<TARGET_FILE:orgsim>
+          $<TARGET_FILE:orgsim-run> ${ORGSIM_BFIN_DIR} ${CMAKE_CURRENT_BINARY_DIR}/missing_stat)
+set_tests_properties(trace_record_missing_stat PROPERTIES TIMEOUT 300)
