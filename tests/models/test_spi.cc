@@ -1,8 +1,8 @@
 // SPI master with the M25P32-style serial flash on SPISSEL1: reset values,
 // word timing from SCLK and SPI_BAUD (8 and 16 bits), TXS/RXS/SPIF/RBSY/TXE
 // as firmware polls them, TIMOD 00 (start on an RDBR read), the IRQ level,
-// READ ID, READ and FAST_READ, page program with its WIP time, sector and
-// bulk erase, and commands refused without WREN or while WIP is set.
+// TIMOD 10 (receive DMA into L1 through channel 7), READ ID, READ and FAST_READ, page program with
+// its WIP time, sector and bulk erase, and commands refused without WREN or while WIP is set.
 #include <gtest/gtest.h>
 #include <tlm_utils/simple_initiator_socket.h>
 
@@ -10,7 +10,10 @@
 #include <tlm>
 #include <vector>
 
+#include "memory/ram.h"
 #include "orgsim/bf537.h"
+#include "orgsim/models/bus/router.h"
+#include "orgsim/models/dma/dma.h"
 #include "orgsim/models/spi/spi.h"
 #include "orgsim/models/spi/spi_flash.h"
 
@@ -22,19 +25,20 @@ namespace {
 struct Mmr : sc_module {
   tlm_utils::simple_initiator_socket<Mmr> socket{"socket"};
   explicit Mmr(sc_module_name n) : sc_module(n) {}
-  uint32_t access(bool write, uint32_t addr, uint32_t value) {
+  uint32_t access(bool write, uint32_t addr, uint32_t value, unsigned width = 2) {
     tlm::tlm_generic_payload tx;
     tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
     tx.set_address(addr);
     tx.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
-    tx.set_data_length(2);
-    tx.set_streaming_width(2);
+    tx.set_data_length(width);
+    tx.set_streaming_width(width);
     sc_time delay = SC_ZERO_TIME;
     socket->b_transport(tx, delay);
     EXPECT_EQ(tx.get_response_status(), tlm::TLM_OK_RESPONSE) << std::hex << addr;
-    return value & 0xFFFF;
+    return width == 2 ? value & 0xFFFF : value;
   }
   void w(uint32_t addr, uint32_t v) { access(true, addr, v); }
+  void w32(uint32_t addr, uint32_t v) { access(true, addr, v, 4); }
   uint32_t r(uint32_t addr) { return access(false, addr, 0); }
 };
 
@@ -53,12 +57,22 @@ struct Bench : sc_module {
   Mmr mmr{"mmr"};
   Spi spi;
   SpiFlash flash;
-  Level irq;
+  Level irq, dma_irq;
+  // DMA channel 7 (PMAP SPI) with L1 data bank A behind a router.
+  Router router{"router"};
+  Ram l1a{"l1a", BF537_L1_DATA_SIZE, SC_ZERO_TIME, SC_ZERO_TIME, BF537_L1_DATA_A};
+  DmaController dma{"dma", clocks};
   bool done = false;
 
   explicit Bench(sc_module_name n) : sc_module(n), spi("spi", clocks, bus), flash("flash") {
     clocks.set(25e6, 500e6, 100e6);  // SCLK 100 MHz: 10 ns
-    mmr.socket.bind(spi.socket);
+    mmr.socket.bind(router.target);
+    router.map(spi.socket, spi.base(), spi.size(), "spi");
+    router.map(dma.socket, dma.base(), dma.size(), "dma");
+    router.map(l1a.socket, BF537_L1_DATA_A, BF537_L1_DATA_SIZE, "l1a");
+    dma.mem.bind(router.target);
+    dma.connect_irqs(&dma_irq);
+    spi.connect_dma(&dma);
     bus.attach(1, &flash);
     spi.irq.connect(&irq, IRQ_SPI);
     SC_THREAD(run);
@@ -248,6 +262,33 @@ struct Bench : sc_module {
     EXPECT_EQ(flash.data()[0x123456], 0xFFu);
     wait(23, SC_SEC);
     EXPECT_EQ(rdsr(), 0x00u);
+
+    // TIMOD 10 (receive DMA): READ ID's three answer bytes into L1 through
+    // channel 7, zeros out (SZ), one word per 640 ns from the SPI_CTL write.
+    mmr.w(SPI_BAUD, 4);
+    select();
+    xfer(0x9F);
+    const uint32_t ch7 = DmaController::channel_base(7);
+    mmr.w32(ch7 + DMA_START_ADDR, BF537_L1_DATA_A + 0x100);
+    mmr.w(ch7 + DMA_X_COUNT, 3);
+    mmr.w(ch7 + DMA_X_MODIFY, 1);
+    mmr.w(ch7 + DMA_CONFIG, DMAEN | WNR | WDSIZE_8 | DI_EN);
+    const sc_time t2 = sc_time_stamp();
+    mmr.w(SPI_CTL, SPI_SPE | SPI_MSTR | SPI_CPOL | SPI_CPHA | SPI_TIMOD_DMA_RX | SPI_SZ);
+    const uint64_t words_before = spi.words();
+    // The last word lands at t2 + 3 x 640 ns; its write into L1 takes the
+    // DMA's word_sclk (1 SCLK = 10 ns), then DMA_DONE (DI_EN).
+    wait(t2 + sc_time(1929, SC_NS) - sc_time_stamp());
+    EXPECT_EQ(mmr.r(ch7 + DMA_IRQ_STATUS) & DMA_DONE, 0u);
+    wait(1, SC_NS);
+    EXPECT_EQ(mmr.r(ch7 + DMA_IRQ_STATUS) & DMA_DONE, uint32_t(DMA_DONE));
+    EXPECT_EQ(l1a.data()[0x100], 0x20u);
+    EXPECT_EQ(l1a.data()[0x101], 0x20u);
+    EXPECT_EQ(l1a.data()[0x102], 0x16u);
+    wait(10, SC_US);  // the channel stopped (FLOW stop): so did the SPI
+    EXPECT_EQ(spi.words() - words_before, 3u);
+    mmr.w(SPI_CTL, kMode3Tx);
+    deselect();
 
     // SPI_BAUD 133 (the boot ROM's) at SCLK 50 MHz: SCK period 5.32 us.
     clocks.set(25e6, 250e6, 50e6);
