@@ -144,6 +144,15 @@ uint32_t Core::external_latency_hook(void* context, uint32_t addr, unsigned byte
   return self.external_latency_(addr, bytes, write, line_fill, at);
 }
 
+CoreUsage Core::usage() const {
+  CoreUsage u = usage_;
+  if (idle_waiting_) {
+    const uint64_t ps = (sc_core::sc_time_stamp() - idle_start_).value() + idle_remainder_ps_;
+    u.idle_cycles += ps / idle_period_ps_;
+  }
+  return u;
+}
+
 void Core::irq_changed() {
   woken_ = woken_ || (sic_ && sic_->wakeup());
   wake_event_.notify(sc_core::SC_ZERO_TIME);
@@ -184,10 +193,13 @@ void Core::wait_in_idle() {
   if (on_idle) on_idle();
   isa::Cpu& cpu = *cpu_;
   const sc_core::sc_time start = sc_core::sc_time_stamp();
+  idle_waiting_ = true;
+  idle_start_ = start;
   const uint64_t timer_left = cpu.core_timer_cycles_left();
   // The idle time is counted at the clock the core slept at: a PLL relock
   // that ends the wait changes CCLK only from then on.
   const uint64_t period = clocks_.cclk_period().value();
+  idle_period_ps_ = period;
   auto can_wake = [&] {
     if (woken_ || hold_requested_) return true;
     if (!sic_) return false;
@@ -212,6 +224,7 @@ void Core::wait_in_idle() {
   if (idle_remainder_ps_ >= period) idle_remainder_ps_ = 0;
   cpu.advance_idle(cycles);
   usage_.idle_cycles += cycles;
+  idle_waiting_ = false;
   apply_interrupts();
   if (cpu.is_idle() && (woken_ || (sic_ && sic_->wakeup()))) cpu.wake();
   woken_ = false;

@@ -66,7 +66,10 @@ class Core : public sc_core::sc_module {
   bool finished() const { return finished_; }
   isa::StopReason stop_reason() const { return stop_reason_; }
   int exit_code() const { return exit_code_; }
-  CoreUsage usage() const { return usage_; }
+  // Busy and idle cycles so far; an IDLE wait in progress counts up to the
+  // kernel's current time, so a profiling window ending inside a long IDLE
+  // gets its share of it.
+  CoreUsage usage() const;
   // Simulated time of this core, including the part of the quantum it has
   // run ahead of the kernel.
   sc_core::sc_time local_time() const;
@@ -163,6 +166,9 @@ class Core : public sc_core::sc_module {
   int exit_code_ = 0;
   CoreUsage usage_;
   uint64_t idle_remainder_ps_ = 0;
+  bool idle_waiting_ = false;
+  sc_core::sc_time idle_start_;
+  uint64_t idle_period_ps_ = 1;
   uint64_t mmr_errors_ = 0;
   bool nmi_pending_ = false;
 };
