@@ -160,6 +160,11 @@ bool parse(int argc, char** argv, RunOptions* o) {
     std::fprintf(stderr, "orgsim run: no --firmware given\n");
     return false;
   }
+  if (!o->boot.empty() && o->gdb_port >= 0) {
+    std::fprintf(stderr,
+                 "orgsim run: --gdb with --boot is not supported (the boot ROM holds the core)\n");
+    return false;
+  }
   if (!o->firmware.empty() && !o->boot.empty()) {
     std::fprintf(stderr, "orgsim run: --firmware and --boot exclude each other\n");
     return false;
@@ -419,10 +424,10 @@ int cmd_run_module(int argc, char** argv) {
                    ",\n  \"busy_cycles\": %" PRIu64 ",\n  \"idle_cycles\": %" PRIu64
                    ",\n  \"processor_usage_percent\": %.3f,\n  \"cclk_hz\": %.0f,\n"
                    "  \"sclk_hz\": %.0f,\n  \"markers\": %zu\n}\n",
-                   json_escape(opt.firmware).c_str(), end.c_str(), status, sim_s, wall,
-                   cpu.stats().instructions, cpu.stats().cycles, usage.busy_cycles,
-                   usage.idle_cycles, usage_pct, module->clocks.cclk_hz(), module->clocks.sclk_hz(),
-                   module->simctl.markers().size());
+                   json_escape(opt.boot.empty() ? opt.firmware : opt.boot).c_str(), end.c_str(),
+                   status, sim_s, wall, cpu.stats().instructions, cpu.stats().cycles,
+                   usage.busy_cycles, usage.idle_cycles, usage_pct, module->clocks.cclk_hz(),
+                   module->clocks.sclk_hz(), module->simctl.markers().size());
       std::fclose(f);
     }
   }
