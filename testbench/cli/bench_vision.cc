@@ -49,7 +49,7 @@ constexpr const char* kBenchUsage =
     "command line; 126 firmware not found.\n";
 
 // The thesis' per-frame times measured on the BF537 at 500 MHz
-// (/work/shared/reference/figures.md section 3, from thesis Ch. 4). A yardstick
+// (../shared/reference/figures.md section 3, from thesis Ch. 4). A yardstick
 // printed next to the simulated numbers; nothing in the simulator or the
 // firmware depends on it. size "" = the thesis does not state the resolution.
 struct ThesisFigure {
