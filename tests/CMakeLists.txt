@@ -42,6 +42,17 @@ if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
   set_tests_properties(gdb_batch PROPERTIES TIMEOUT 300)
 endif()
 
+# -msim programs on one platform module: the same output as on the ISS.
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC)
+  foreach(prog hello bench/bench_dsp bench/bench_control)
+    get_filename_component(name ${prog} NAME)
+    add_test(NAME platform_same_as_iss_${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/platform/same_as_iss.sh $<TARGET_FILE:orgsim>
+              $<TARGET_FILE:orgsim-run> ${ORGSIM_BFIN_DIR}/firmware/${prog}.elf)
+    set_tests_properties(platform_same_as_iss_${name} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
+
 # Toolchain and bootstrap acceptance.
 add_test(NAME toolchain_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/toolchain_smoke.sh ${ORGSIM_TOOLCHAIN_DIR}
