@@ -169,7 +169,7 @@ bool GdbServer::read_packet(std::string* packet) {
       }
     } else if (pending_.find('\x03') != std::string::npos) {
       pending_.clear();
-      *packet = "\x03";
+      packet->assign(1, '\x03');
       return true;
     } else {
       pending_.clear();  // acks and noise between packets
@@ -190,7 +190,12 @@ void GdbServer::send(const std::string& payload) {
   for (char c : payload) sum = uint8_t(sum + uint8_t(c));
   char tail[4];
   std::snprintf(tail, sizeof tail, "#%02x", sum);
-  const std::string frame = "$" + payload + tail;
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on "$" + payload.
+  std::string frame;
+  frame.reserve(payload.size() + 4);
+  frame.push_back('$');
+  frame.append(payload);
+  frame.append(tail);
   if (client_fd_ >= 0) {
     if (::send(client_fd_, frame.data(), frame.size(), MSG_NOSIGNAL) < 0) close_client();
   }
