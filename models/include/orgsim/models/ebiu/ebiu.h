@@ -15,6 +15,9 @@
 
 #include <tlm_utils/simple_target_socket.h>
 
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,29 @@
 #include "orgsim/models/common/peripheral.h"
 
 namespace orgsim::models {
+
+// Host memory that the kernel zeroes lazily: calloc of a large block maps
+// fresh zero pages, so a 32 MB SDRAM costs nothing at start-up until the
+// firmware touches it.
+class LazyZeroBytes {
+ public:
+  void assign(size_t n, uint8_t) {
+    p_.reset(static_cast<uint8_t*>(std::calloc(n ? n : 1, 1)));
+    if (!p_) throw std::bad_alloc();
+    n_ = n;
+  }
+  uint8_t* data() { return p_.get(); }
+  const uint8_t* data() const { return p_.get(); }
+  size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+
+ private:
+  struct Free {
+    void operator()(uint8_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<uint8_t[], Free> p_;
+  size_t n_ = 0;
+};
 
 class Ebiu : public Peripheral {
  public:
@@ -74,7 +100,7 @@ class Ebiu : public Peripheral {
 
   Property<Size> sdram_size_;
   Property<std::string> flash_image_;
-  std::vector<uint8_t> sdram_;
+  LazyZeroBytes sdram_;
   std::vector<uint8_t> flash_;
   bool flash_upper_ = false;
   isa::ExtMemoryModel ext_;
