@@ -12,11 +12,11 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import elfgen  # noqa: E402
 from elfgen import words  # noqa: E402
+from run_robustness import run_cases  # noqa: E402
 
 EXIT_USAGE, EXIT_LOAD, EXIT_IDLE, EXIT_ILLEGAL, EXIT_DOUBLE_FAULT = 125, 126, 131, 132, 134
 REPORT = [r"^orgsim run: .* at PC 0x[0-9a-f]{8}", r"^  insn: ", r"^  R0  [0-9a-f]{8}",
@@ -155,20 +155,7 @@ def main():
     ap.add_argument("--orgsim", required=True)
     ap.add_argument("cases", nargs="+")
     args = ap.parse_args()
-    names = list(CASES) if args.cases == ["all"] else args.cases
-    failed = 0
-    for name in names:
-        if name not in CASES:
-            print("unknown case %s (known: %s)" % (name, " ".join(CASES)))
-            return 2
-        with tempfile.TemporaryDirectory(prefix="orgsim-platform-robust-") as tmp:
-            try:
-                CASES[name](Runner(args.orgsim, tmp))
-                print("PASS %s" % name)
-            except Failure as e:
-                print("FAIL %s: %s" % (name, e))
-                failed += 1
-    return 1 if failed else 0
+    return run_cases(CASES, args.cases, lambda tmp: Runner(args.orgsim, tmp), Failure)
 
 
 if __name__ == "__main__":

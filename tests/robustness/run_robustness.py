@@ -250,25 +250,33 @@ def bad_command_line(t):
           report=False)
 
 
+def run_cases(cases, names, make_runner, failure=None):
+    """Runs the named cases (["all"]: every one), each in a fresh temporary
+    folder with make_runner(folder); prints PASS/FAIL lines and returns the
+    exit status. Shared with run_platform_robustness.py."""
+    failure = failure or Failure
+    names = list(cases) if names == ["all"] else names
+    failed = 0
+    for name in names:
+        if name not in cases:
+            print("unknown case %s (known: %s)" % (name, " ".join(cases)))
+            return 2
+        with tempfile.TemporaryDirectory(prefix="orgsim-robust-") as tmp:
+            try:
+                cases[name](make_runner(tmp))
+                print("PASS %s" % name)
+            except failure as e:
+                print("FAIL %s: %s" % (name, e))
+                failed += 1
+    return 1 if failed else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--orgsim-run", required=True)
     ap.add_argument("cases", nargs="+")
     args = ap.parse_args()
-    names = list(CASES) if args.cases == ["all"] else args.cases
-    failed = 0
-    for name in names:
-        if name not in CASES:
-            print("unknown case %s (known: %s)" % (name, " ".join(CASES)))
-            return 2
-        with tempfile.TemporaryDirectory(prefix="orgsim-robust-") as tmp:
-            try:
-                CASES[name](Runner(args.orgsim_run, tmp))
-                print("PASS %s" % name)
-            except Failure as e:
-                print("FAIL %s: %s" % (name, e))
-                failed += 1
-    return 1 if failed else 0
+    return run_cases(CASES, args.cases, lambda tmp: Runner(args.orgsim_run, tmp))
 
 
 if __name__ == "__main__":
