@@ -26,6 +26,14 @@ if(DEFINED ENV{ORGSIM_CACHE})
 endif()
 set(ORGSIM_TOOLCHAIN_DIR "${ORGSIM_CACHE}/toolchain" CACHE PATH "bfin-elf toolchain prefix")
 
+# ccache when present: rebuilds of unchanged sources in another checkout or
+# build folder (CI's warm runs, several worktrees) come from its cache.
+find_program(ORGSIM_CCACHE ccache)
+if(ORGSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${ORGSIM_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ORGSIM_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra)
 if(ORGSIM_WERROR)
   add_compile_options(-Werror)
