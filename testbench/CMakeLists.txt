@@ -1,4 +1,11 @@
 # The organism top level, scenarios and the `orgsim` command-line tool.
+find_package(yaml-cpp REQUIRED)
+
+# The configuration reader alone (it uses the models' value parsers only).
+add_library(orgsim_config STATIC organism/config.cc)
+target_include_directories(orgsim_config PUBLIC organism/include)
+target_link_libraries(orgsim_config PUBLIC orgsim_models yaml-cpp)
+
 add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc cli/run_module.cc cli/ldr.cc)
 target_link_libraries(orgsim PRIVATE orgsim_models)
 target_compile_definitions(orgsim PRIVATE

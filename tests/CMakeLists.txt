@@ -191,3 +191,13 @@ endif()
 if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
   add_subdirectory(boot)
 endif()
+
+# The organism (testbench/organism): configuration reader, and whole organisms
+# of cross-built firmware through `orgsim run CONFIG.yaml`.
+if(ORGSIM_WITH_SYSTEMC)
+  add_executable(organism_test_config organism/test_config.cc)
+  target_link_libraries(organism_test_config PRIVATE orgsim_config GTest::gtest)
+  target_compile_definitions(organism_test_config PRIVATE
+    ORGSIM_TEST_FIRMWARE_DIR="${ORGSIM_BFIN_DIR}/firmware")
+  add_test(NAME organism_config COMMAND organism_test_config)
+endif()

@@ -44,6 +44,12 @@ OvSensor::OvSensor(sc_core::sc_module_name name, Spec spec, std::unique_ptr<Fram
   SC_THREAD(run);
 }
 
+void OvSensor::power_on_reset() {
+  reset_registers();
+  reset_pending_ = true;
+  reset_ev_.notify(sc_core::SC_ZERO_TIME);
+}
+
 void OvSensor::reset_registers() {
   regs_.fill(0);
   for (const auto& [addr, value] : spec_.defaults) regs_[addr] = value;

@@ -225,6 +225,7 @@ void Core::wait_in_idle() {
   cpu.advance_idle(cycles);
   usage_.idle_cycles += cycles;
   idle_waiting_ = false;
+  if (on_idle_span) on_idle_span(start, sc_core::sc_time_stamp());
   apply_interrupts();
   if (cpu.is_idle() && (woken_ || (sic_ && sic_->wakeup()))) cpu.wake();
   woken_ = false;
@@ -236,6 +237,22 @@ void Core::finish(StopReason why, int code) {
   stop_reason_ = why;
   exit_code_ = code;
   poke();  // the run loop ends, syncs its local time and notifies finished_event_
+}
+
+void Core::power_off() {
+  powered_ = false;
+  poke();
+}
+
+void Core::power_on() {
+  powered_ = true;
+  finished_ = false;
+  stop_reason_ = StopReason::None;
+  exit_code_ = 0;
+  woken_ = false;
+  nmi_pending_ = false;
+  dmi_dirty_ = true;
+  power_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
 void Core::hold() {
@@ -272,9 +289,22 @@ StopReason Core::run_chunk(uint64_t cycle_limit) {
 }
 
 void Core::run_thread() {
+  for (;;) {
+    run_program();
+    // Ended: only a power cycle starts it again.
+    while (!(powered_ && !finished_)) wait(power_event_);
+  }
+}
+
+void Core::run_program() {
   isa::Cpu& cpu = *cpu_;
   const sc_core::sc_time quantum = quantum_.get();
   while (!finished_) {
+    if (!powered_) {
+      qk_.sync();
+      while (!powered_) wait(power_event_);
+      continue;
+    }
     if (dmi_dirty_) map_dmi();
     if (hold_requested_) {
       qk_.sync();

@@ -206,8 +206,8 @@ Bf537Module::~Bf537Module() = default;
 // inputs 17/18 (the DMA channels use sources 8 and up there); the UARTs'
 // line status goes to the peripheral error input 2.
 void Bf537Module::wire_system_peripherals() {
-  for (Peripheral* p : std::initializer_list<Peripheral*>{
-           &uart0, &uart1, &timers, &gpio_f, &gpio_g, &gpio_h, &port_control, &rtc, &wdog}) {
+  for (Peripheral* p : std::initializer_list<Peripheral*>{&uart0, &uart1, &timers, &gpio_f, &gpio_g,
+                                                          &gpio_h, &port_control, &rtc, &wdog}) {
     bus.map(p->socket, p->base(), p->size(), p->name());
   }
   constexpr unsigned kUart0StatusSource = 5, kUart1StatusSource = 6;
@@ -230,8 +230,9 @@ void Bf537Module::wire_system_peripherals() {
   wdog.on_reset = [this] {
     // A core reset would restart the boot ROM, which is not modelled: the
     // run ends here, with the reason in the log.
-    log(LogLevel::Error, this, "watchdog reset at PC " + hex32(core.cpu().pc()) +
-                                   ": the run ends (reset through the boot ROM is not modelled)");
+    log(LogLevel::Error, this,
+        "watchdog reset at PC " + hex32(core.cpu().pc()) +
+            ": the run ends (reset through the boot ROM is not modelled)");
     core.finish(isa::StopReason::HostRequest, kWatchdogResetExit);
   };
   // The flash page GPIO: high selects the upper 2 MB half of the 4 MB flash
@@ -289,7 +290,9 @@ bool Bf537Module::debug_write(uint32_t addr, const void* in, uint32_t len) {
 
 void Bf537Module::load_elf(const isa::ElfImage& image, bool virtual_env,
                            const std::vector<std::string>& argv) {
-  elf_ = std::make_unique<isa::ElfImage>(image);
+  if (elf_.get() != &image) elf_ = std::make_unique<isa::ElfImage>(image);
+  virtual_env_ = virtual_env;
+  if (&argv != &argv_) argv_ = argv;
   // The loader writes through a memory map of the same host storage the core
   // will reach by DMI.
   isa::Memory loader;
@@ -330,6 +333,29 @@ void Bf537Module::load_elf(const isa::ElfImage& image, bool virtual_env,
     debug_write(BF537_L1_SCRATCH, cmdline.c_str(), uint32_t(cmdline.size() + 1));
     cpu.s.r(0) = BF537_L1_SCRATCH;
   }
+}
+
+}  // namespace orgsim::models
+
+namespace orgsim::models {
+
+std::vector<Peripheral*> Bf537Module::peripherals() {
+  return {&ebiu,   &sic,          &pll, &simctl, &uart0, &uart1, &timers, &gpio_f, &gpio_g,
+          &gpio_h, &port_control, &rtc, &wdog,   &dma,   &twi,   &ppi,    &emac,   &spi};
+}
+
+void Bf537Module::power_off() {
+  core.power_off();
+  for (Peripheral* p : peripherals()) p->reset();
+  emac.phy.set_cable(false);
+}
+
+void Bf537Module::power_on() {
+  if (!elf_) throw std::logic_error(std::string(name()) + ": power on without a program");
+  for (Peripheral* p : peripherals()) p->reset();
+  if (camera) camera->power_on_reset();
+  load_elf(*elf_, virtual_env_, argv_);
+  core.power_on();
 }
 
 }  // namespace orgsim::models

@@ -81,6 +81,10 @@ class OvSensor : public sc_core::sc_module, public TwiDevice {
   uint8_t twi_read() override;
   void twi_stop() override;
 
+  // A power-on reset: every register to its default, the frame in progress
+  // abandoned (as the COM7 soft reset does).
+  void power_on_reset();
+
  protected:
   // The sensor's own decoding of its registers.
   virtual SensorMode decode(double xclk_hz) const = 0;

@@ -61,6 +61,9 @@ class Core : public sc_core::sc_module {
   // Called once when the program has ended (exit, fault), on the core's
   // thread at the simulated time of the end.
   std::function<void()> on_finish;
+  // Observer of the core's activity (the organism's trace): an IDLE wait
+  // from `start` to `end` of simulated time; busy spans lie between them.
+  std::function<void(const sc_core::sc_time& start, const sc_core::sc_time& end)> on_idle_span;
 
   // --- state after the run ---------------------------------------------
   bool finished() const { return finished_; }
@@ -80,6 +83,13 @@ class Core : public sc_core::sc_module {
   void hold();
   void release();
   bool held() const { return held_; }
+  // Power (the organism's power faults): off stops the core at its next
+  // bundle boundary and it counts neither busy nor idle cycles; on starts
+  // the program anew from the state the caller has loaded (reset, ELF), even
+  // after it had ended.
+  void power_off();
+  void power_on();
+  bool powered() const { return powered_; }
   // Ask for the core's attention at the next bundle boundary (a change the
   // run loop must see soon, e.g. a debugger's request).
   void poke();
@@ -117,6 +127,7 @@ class Core : public sc_core::sc_module {
 
  private:
   void run_thread();
+  void run_program();
   // Runs until the cycle limit or a stop, bundle by bundle under a debugger.
   isa::StopReason run_chunk(uint64_t cycle_limit);
   void map_dmi();
@@ -171,6 +182,8 @@ class Core : public sc_core::sc_module {
   uint64_t idle_period_ps_ = 1;
   uint64_t mmr_errors_ = 0;
   bool nmi_pending_ = false;
+  bool powered_ = true;
+  sc_core::sc_event power_event_;
 };
 
 }  // namespace orgsim::models

@@ -98,6 +98,17 @@ class Bf537Module : public sc_core::sc_module {
   // the parallel flash from offset 0). Throws when it does not fit.
   void boot(const std::vector<uint8_t>& ldr_image);
 
+  // Power (the organism's power faults). Off: the core stops, every
+  // peripheral goes to its reset state (timers, DMA and the EMAC fall
+  // silent) and the PHY loses its link. On: a cold start of the ELF loaded
+  // last, with the same command line, as a power-on reset and the boot
+  // loader would give it. Called from a SystemC process.
+  void power_off();
+  void power_on();
+  bool powered() const { return core.powered(); }
+  // Every memory-mapped peripheral of the module.
+  std::vector<Peripheral*> peripherals();
+
  private:
   Property<bool> boot_preset_;
   Property<std::string> camera_sensor_, camera_source_;
@@ -108,6 +119,8 @@ class Bf537Module : public sc_core::sc_module {
   void wire_system_peripherals();
   void wire_spi_and_boot();
   std::unique_ptr<isa::ElfImage> elf_;
+  bool virtual_env_ = false;
+  std::vector<std::string> argv_;
   std::unique_ptr<isa::HostSyscalls> syscalls_;
 };
 
