@@ -28,6 +28,9 @@ add_library(orgsim_models STATIC
   emac/ethernet_port.cc
   emac/phy.cc
   emac/emac.cc
+  ethernet/ethernet_link.cc
+  ethernet/ethernet_switch.cc
+  ethernet/pcapng.cc
   dma/dma.cc
   module/bf537_module.cc
   spi/spi.cc

@@ -41,10 +41,17 @@ bool fcs_ok(const std::vector<uint8_t>& frame) {
 
 void EthernetPort::send(const EthFrame& frame) {
   ++sent_;
+  const uint64_t seq = next_seq_++;
   if (!to_wire_) return;
   EthFrame f = frame;
   f.origin = name_;
+  f.seq = seq;
   to_wire_(f);
+}
+
+void EthernetPort::forward(const EthFrame& frame) {
+  ++sent_;
+  if (to_wire_) to_wire_(frame);
 }
 
 void EthernetPort::receive(const EthFrame& frame) {

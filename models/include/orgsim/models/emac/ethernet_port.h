@@ -26,6 +26,9 @@ struct EthFrame {
   // The sending port's name: frames that reach one port at the same time
   // are taken in (end time, origin, order sent) order, never host order.
   std::string origin;
+  // The frame's number among those its origin port sent (0, 1, ...):
+  // (origin, seq) names one frame end to end, through links and switches.
+  uint64_t seq = 0;
   sc_core::sc_time end() const { return start + serialization; }
 };
 
@@ -63,18 +66,28 @@ class EthernetPort {
   bool connected() const { return bool(to_wire_); }
 
   // Towards the wire (a frame sent on an unconnected port is lost, as on an
-  // unplugged socket). Stamps the origin.
+  // unplugged socket). Stamps the origin and the next sequence number.
   void send(const EthFrame& frame);
+  // Towards the wire, keeping the frame's origin and seq: for relays (a
+  // switch), so that a frame keeps its identity end to end.
+  void forward(const EthFrame& frame);
   // From the wire.
   void receive(const EthFrame& frame);
 
   uint64_t frames_sent() const { return sent_; }
   uint64_t frames_received() const { return received_; }
 
+  // The line rate of the cable plugged in (Mbit/s; 0: none), set by the
+  // wire side (EthernetLink) for relays that serialize at it (a switch).
+  void set_line_rate(unsigned mbps) { line_rate_mbps_ = mbps; }
+  unsigned line_rate() const { return line_rate_mbps_; }
+
  private:
   std::string name_;
   Handler receiver_, to_wire_;
   uint64_t sent_ = 0, received_ = 0;
+  uint64_t next_seq_ = 0;
+  unsigned line_rate_mbps_ = 0;
 };
 
 // A point-to-point full-duplex cable between two ports: each frame reaches
