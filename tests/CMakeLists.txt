@@ -27,6 +27,10 @@ if(ORGSIM_WITH_SYSTEMC)
     add_test(NAME models_${name} COMMAND models_${name})
     set_tests_properties(models_${name} PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endforeach()
+  # The capture test reads its pcapng files with the real tshark (a
+  # dependency, tools/bootstrap installs it); without it the test fails.
+  find_program(ORGSIM_TSHARK tshark)
+  target_compile_definitions(models_test_pcapng PRIVATE ORGSIM_TSHARK="${ORGSIM_TSHARK}")
   # One platform module with the GNU simulator's conventions, for the GNU
   # suite's tests that need platform devices (models_gnu_suite_mdma).
   add_executable(models_platform_run models/platform_run.cc)
