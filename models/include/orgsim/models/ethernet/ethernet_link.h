@@ -97,7 +97,7 @@ class EthernetLink : public sc_core::sc_module {
 
   // Hands an arriving frame to the far port; default: to.receive(frame) at
   // once. The organism may hand frames over later (at a synchronisation
-  // window boundary), never later than frame.start.
+  // window boundary), before the frame's last bit is due (frame.end()).
   std::function<void(EthernetPort& to, const EthFrame& frame)> deliver;
 
   // Observers of every frame's fate (pcap writer, trace, summaries).
