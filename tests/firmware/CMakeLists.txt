@@ -24,6 +24,13 @@ add_test(NAME firmware_rt_hello_write_through
           --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/rt_hello_wt.elf
           --example rt_hello)
 set_tests_properties(firmware_rt_hello_write_through PROPERTIES TIMEOUT 300)
+# The command line after `--` reaches main() as argc/argv (R0 -> scratch
+# SRAM string, split by the runtime).
+add_test(NAME firmware_rt_hello_args
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py
+          --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/rt_hello.elf
+          --example rt_hello --arg id=2 --arg role=worker --arg mac=3a:15:02:56:44:42)
+set_tests_properties(firmware_rt_hello_args PROPERTIES TIMEOUT 300)
 orgsim_firmware_test(rt_fault)
 orgsim_firmware_test(pll_change)
 orgsim_firmware_test(mdma_list)

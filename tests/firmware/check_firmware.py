@@ -26,9 +26,15 @@ def lines_with(out, prefix):
     return [l[len(prefix):].strip() for l in out.splitlines() if l.startswith(prefix)]
 
 
-def check_rt_hello(out, code):
+def check_rt_hello(out, code, args=()):
     got = lines_with(out, "rt_hello:")
     expect(code == 3, f"exit code {code}, expected 3 (main's return value)")
+    # argv[0] is the runtime's fixed program name, then the words passed
+    # after `--`, in order.
+    want_argv = ["firmware"] + list(args)
+    expect(f"argc {len(want_argv)}" in got, f"argc line missing or not {len(want_argv)}")
+    for k, a in enumerate(want_argv):
+        expect(f"argv[{k}] '{a}'" in got, f"missing line 'rt_hello: argv[{k}] '{a}''")
     want_exact = [
         "cclk 500 MHz sclk 100 MHz",
         "ipend 0x8000 caches on",
@@ -207,6 +213,8 @@ def main():
     ap.add_argument("--camera", help="still picture for the camera (orgsim run --camera)")
     ap.add_argument("--camera-expect", help="camera_expect: the host's checksum of the picture")
     ap.add_argument("--flash-image", help="file for the serial flash (module.spi_flash.image)")
+    ap.add_argument("--arg", action="append", default=[],
+                    help="a word of the firmware's command line (after --)")
     args = ap.parse_args()
     cmd = [args.orgsim, "run", "--firmware", args.elf, "--until", args.until]
     for s in args.set:
@@ -224,6 +232,9 @@ def main():
             print(f"check_firmware: camera_expect printed {host.stdout!r}", file=sys.stderr)
             return 1
         extra = (m.group(1),)
+    if args.arg:
+        cmd += ["--"] + args.arg
+        extra = (args.arg,)
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                           errors="replace", timeout=600)
     sys.stdout.write(proc.stdout)

@@ -23,7 +23,10 @@ static void on_ivg14(unsigned ivg) {
   ++ivg14_seen;
 }
 
-int main(void) {
+int main(int argc, char **argv) {
+  /* The command line (`orgsim run ... -- ARGS`), one word per line. */
+  printf("rt_hello: argc %d\n", argc);
+  for (int k = 0; k < argc; ++k) printf("rt_hello: argv[%d] '%s'\n", k, argv[k]);
   printf("rt_hello: cclk %lu MHz sclk %lu MHz\n", (unsigned long)(rt_cclk_hz() / 1000000),
          (unsigned long)(rt_sclk_hz() / 1000000));
   uint32_t ipend = mmr_read32(IPEND);

@@ -14,12 +14,19 @@
  *      IMASK with IVG15 (and IVHW), RAISE 15, RETI = a wait loop, RTI; the
  *      pending IVG15 is taken at once, in supervisor mode;
  *   5. at IVG15 pushes RETI (re-enables interrupts at this level) and calls
- *      rt_main (startup.c): console, then exit(main()).
+ *      rt_main (startup.c): console, argc/argv from the command line R0
+ *      pointed at on entry (saved first of all), then exit(main()).
  * .data needs no copy: loaders put every section at its run address. */
 	.section .text.start, "ax", @progbits
 	.global __start
 	.type __start, STT_FUNC
 __start:
+	/* R0: the command line a loader left (one string in scratch SRAM, as
+	 * the platform's ELF loading passes it); startup.c checks it. .l1.data
+	 * is loaded, not cleared. */
+	P0.L = ___rt_boot_r0;
+	P0.H = ___rt_boot_r0;
+	[P0] = R0;
 	SP.L = __stack_top;
 	SP.H = __stack_top;
 	USP = SP;

@@ -30,6 +30,7 @@
 #include <orgsim/rt/twi.h>
 #include <orgsim/rt/uart.h>
 #include <orgsim/rt/wdog.h>
+#include <stddef.h>
 #include <stdint.h>
 
 /* Trace marker for the simulator ("frame start", value): one store to
@@ -56,6 +57,19 @@ void rt_tick_wait(uint32_t n);
 
 /* Busy-waits about `us` microseconds of CCLK (CYCLES). */
 void rt_delay_us(uint32_t us);
+
+/* The command line: main(argc, argv) gets argv[0] = "firmware" and then
+ * the words of the string a loader left in scratch SRAM with R0 pointing
+ * at it (the platform passes `orgsim run ... -- ARGS` and the organism's
+ * per-module arguments that way), split at blanks; at most RT_ARGV_MAX
+ * words of at most RT_CMDLINE_MAX - 1 characters in all. Without a valid
+ * pointer (hardware, a cold boot) argc is 1. rt_parse_cmdline() is the
+ * splitter: `line` up to `max` bytes (no NUL within: empty), copied to
+ * `copy` and cut there; returns argc, argv[argc] = NULL. */
+#define RT_CMDLINE_MAX 4096
+#define RT_ARGV_MAX 64
+int rt_parse_cmdline(const char *line, size_t max, char *copy, size_t copy_size, char **argv,
+                     int argv_max);
 
 /* Heap as newlib's malloc sees it: [start, end) and the current break. */
 void rt_heap_bounds(uintptr_t *start, uintptr_t *end, uintptr_t *brk);
