@@ -51,6 +51,9 @@ find_package(PkgConfig REQUIRED)
 
 add_subdirectory(isa)
 add_subdirectory(vision)
+# The organism protocol engine for the host tests (the firmware build adds
+# the same folder for bfin-elf).
+add_subdirectory(firmware/organism)
 add_subdirectory(testbench)
 if(ORGSIM_WITH_SYSTEMC)
   add_subdirectory(models)

@@ -48,6 +48,11 @@ foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_c
                 periph_check rt_fault spi_flash)
   orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
 endforeach()
+# The organism library and the one firmware of every organism module
+# (firmware/organism, docs/firmware.md "Organism protocol").
+add_subdirectory(organism)
+orgsim_bare_app(organism_node.elf apps/organism_node/organism_node.c)
+target_link_libraries(organism_node.elf PRIVATE orgsim_organism)
 # rt_hello again with SDRAM write-through in the data cache (runtime.ld's
 # __rt_dcache_policy switch).
 orgsim_bare_app(rt_hello_wt.elf apps/rt_hello/rt_hello.c)
