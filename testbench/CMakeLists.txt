@@ -6,9 +6,15 @@ add_library(orgsim_config STATIC organism/config.cc)
 target_include_directories(orgsim_config PUBLIC organism/include)
 target_link_libraries(orgsim_config PUBLIC orgsim_models yaml-cpp)
 
-add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc cli/run_module.cc cli/ldr.cc)
-target_link_libraries(orgsim PRIVATE orgsim_models)
+add_library(orgsim_testbench STATIC organism/organism.cc organism/trace_writer.cc)
+target_link_libraries(orgsim_testbench PUBLIC orgsim_config)
+
+add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc
+  cli/run_module.cc cli/run_organism.cc cli/plot.cc cli/ldr.cc)
+target_link_libraries(orgsim PRIVATE orgsim_testbench)
 target_compile_definitions(orgsim PRIVATE
   ORGSIM_VERSION="${PROJECT_VERSION}"
   ORGSIM_DEFAULT_BFIN_DIR="${CMAKE_BINARY_DIR}/bfin")
 add_dependencies(orgsim orgsim-run)
+# The plotting script beside the binary, where `orgsim plot` looks for it.
+configure_file(plot/orgsim_plot.py ${CMAKE_CURRENT_BINARY_DIR}/orgsim_plot.py COPYONLY)

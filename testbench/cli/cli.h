@@ -26,5 +26,7 @@ int cmd_bench_vision(int argc, char** argv);  // bench_vision.cc
 int cmd_trace(int argc, char** argv);         // trace.cc
 int cmd_run_module(int argc, char** argv);    // run_module.cc: orgsim run --firmware
 int cmd_ldr(int argc, char** argv);           // ldr.cc: orgsim ldr ELF -o IMAGE.ldr
+int cmd_run_organism(int argc, char** argv);  // run_organism.cc: orgsim run CONFIG.yaml
+int cmd_plot(int argc, char** argv);          // plot.cc: orgsim plot DIR
 
 }  // namespace orgsim::cli

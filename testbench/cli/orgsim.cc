@@ -23,6 +23,9 @@ constexpr const char* kUsage =
     "usage: orgsim <command> [options]\n"
     "\n"
     "commands:\n"
+    "  run CONFIG.yaml [--until TIME] [--out DIR] [--seed N] [--set KEY=VALUE]\n"
+    "                 run an organism of modules on Ethernet (`orgsim run CONFIG.yaml --help`)\n"
+    "  plot DIR       PNG plots of an organism run's usage, memory and frame rate\n"
     "  run --firmware FILE.elf [--until TIME] [--out DIR] [--quantum T]\n"
     "      [--timing on|off] [--camera SOURCE] [--set KEY=VALUE]... [--list-properties]\n"
     "                 run one BF537 module (core, memories, peripherals) on the\n"
@@ -60,6 +63,13 @@ int cmd_run(int argc, char** argv) {
   for (int k = 0; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--") break;
+    if (a.rfind("--", 0) != 0) {
+      auto ends = [&](const char* s) {
+        return a.size() > std::strlen(s) &&
+               a.compare(a.size() - std::strlen(s), std::string::npos, s) == 0;
+      };
+      if (ends(".yaml") || ends(".yml")) return cmd_run_organism(argc, argv);
+    }
     if (a == "--firmware" || a.rfind("--firmware=", 0) == 0 || a == "--list-properties" ||
         a == "--boot" || a.rfind("--boot=", 0) == 0) {
       return cmd_run_module(argc, argv);
@@ -132,6 +142,7 @@ int main(int argc, char** argv) {
   if (cmd == "bench") return cmd_bench(argc - 2, argv + 2);
   if (cmd == "trace") return cmd_trace(argc - 2, argv + 2);
   if (cmd == "ldr") return cmd_ldr(argc - 2, argv + 2);
+  if (cmd == "plot") return cmd_plot(argc - 2, argv + 2);
   std::fprintf(stderr, "orgsim: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
   return 125;
 }

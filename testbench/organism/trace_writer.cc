@@ -1,0 +1,157 @@
+#include "orgsim/testbench/trace_writer.h"
+
+#include <algorithm>
+#include <cinttypes>
+
+namespace orgsim::testbench {
+
+bool TraceWriter::open(const std::string& path) {
+  close();
+  out_ = std::fopen(path.c_str(), "w");
+  if (!out_) return false;
+  std::fputs("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n", out_);
+  events_ = 0;
+  return true;
+}
+
+void TraceWriter::close() {
+  if (!out_) return;
+  release(sc_core::sc_max_time());
+  for (const Held& h : held_) {  // those at sc_max_time itself
+    begin_event();
+    std::fputs(h.text.c_str(), out_);
+  }
+  held_.clear();
+  std::fputs("\n]}\n", out_);
+  std::fclose(out_);
+  out_ = nullptr;
+}
+
+void TraceWriter::flush() {
+  if (out_) std::fflush(out_);
+}
+
+void TraceWriter::hold(const sc_core::sc_time& ts, int pid, int tid, std::string text) {
+  held_.push_back({ts, pid, tid, std::move(text)});
+}
+
+void TraceWriter::release(const sc_core::sc_time& watermark) {
+  if (!out_) return;
+  auto before = [](const Held& a, const Held& b) {
+    if (a.ts != b.ts) return a.ts < b.ts;
+    if (a.pid != b.pid) return a.pid < b.pid;
+    if (a.tid != b.tid) return a.tid < b.tid;
+    return a.text < b.text;
+  };
+  std::sort(held_.begin(), held_.end(), before);
+  size_t n = 0;
+  while (n < held_.size() && held_[n].ts < watermark) {
+    begin_event();
+    std::fputs(held_[n].text.c_str(), out_);
+    ++n;
+  }
+  held_.erase(held_.begin(), held_.begin() + long(n));
+}
+
+void TraceWriter::begin_event() {
+  if (events_++) std::fputs(",\n", out_);
+}
+
+std::string TraceWriter::escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      r += '\\';
+      r += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      r += b;
+    } else {
+      r += c;
+    }
+  }
+  return r;
+}
+
+std::string TraceWriter::micros(const sc_core::sc_time& t) {
+  // Picoseconds to microseconds with six decimals, exactly.
+  const uint64_t ps = t.value();
+  char b[40];
+  std::snprintf(b, sizeof b, "%" PRIu64 ".%06" PRIu64, ps / 1000000, ps % 1000000);
+  return b;
+}
+
+void TraceWriter::process_name(int pid, const std::string& name, int sort_index) {
+  if (!out_) return;
+  begin_event();
+  std::fprintf(
+      out_,
+      "{\"ph\":\"M\",\"pid\":%d,\"tid\":0,\"name\":\"process_name\",\"args\":{\"name\":\"%s\"}}",
+      pid, escape(name).c_str());
+  begin_event();
+  std::fprintf(out_,
+               "{\"ph\":\"M\",\"pid\":%d,\"tid\":0,\"name\":\"process_sort_index\",\"args\":{"
+               "\"sort_index\":%d}}",
+               pid, sort_index);
+}
+
+void TraceWriter::thread_name(int pid, int tid, const std::string& name) {
+  if (!out_) return;
+  begin_event();
+  std::fprintf(
+      out_,
+      "{\"ph\":\"M\",\"pid\":%d,\"tid\":%d,\"name\":\"thread_name\",\"args\":{\"name\":\"%s\"}}",
+      pid, tid, escape(name).c_str());
+}
+
+void TraceWriter::span(int pid, int tid, const std::string& name, const sc_core::sc_time& start,
+                       const sc_core::sc_time& end, const std::string& args_json) {
+  if (!out_) return;
+  const sc_core::sc_time dur = end > start ? end - start : sc_core::SC_ZERO_TIME;
+  std::string t = "{\"ph\":\"X\",\"pid\":" + std::to_string(pid) +
+                  ",\"tid\":" + std::to_string(tid) + ",\"name\":\"" + escape(name) +
+                  "\",\"ts\":" + micros(start) + ",\"dur\":" + micros(dur);
+  if (!args_json.empty()) t += ",\"args\":" + args_json;
+  t += '}';
+  hold(start, pid, tid, std::move(t));
+}
+
+void TraceWriter::instant(int pid, int tid, const std::string& name, const sc_core::sc_time& at,
+                          const std::string& args_json) {
+  if (!out_) return;
+  std::string t = "{\"ph\":\"i\",\"s\":\"t\",\"pid\":" + std::to_string(pid) +
+                  ",\"tid\":" + std::to_string(tid) + ",\"name\":\"" + escape(name) +
+                  "\",\"ts\":" + micros(at);
+  if (!args_json.empty()) t += ",\"args\":" + args_json;
+  t += '}';
+  hold(at, pid, tid, std::move(t));
+}
+
+void TraceWriter::flow_start(int pid, int tid, uint64_t id, const sc_core::sc_time& at) {
+  if (!out_) return;
+  hold(at, pid, tid,
+       "{\"ph\":\"s\",\"cat\":\"ethernet\",\"name\":\"frame\",\"pid\":" + std::to_string(pid) +
+           ",\"tid\":" + std::to_string(tid) + ",\"id\":" + std::to_string(id) +
+           ",\"ts\":" + micros(at) + "}");
+}
+
+void TraceWriter::flow_end(int pid, int tid, uint64_t id, const sc_core::sc_time& at) {
+  if (!out_) return;
+  hold(at, pid, tid,
+       "{\"ph\":\"f\",\"bp\":\"e\",\"cat\":\"ethernet\",\"name\":\"frame\",\"pid\":" +
+           std::to_string(pid) + ",\"tid\":" + std::to_string(tid) +
+           ",\"id\":" + std::to_string(id) + ",\"ts\":" + micros(at) + "}");
+}
+
+void TraceWriter::counter(int pid, const std::string& name, const sc_core::sc_time& at,
+                          const std::string& series, double value) {
+  if (!out_) return;
+  char v[40];
+  std::snprintf(v, sizeof v, "%.3f", value);
+  hold(at, pid, 0,
+       "{\"ph\":\"C\",\"pid\":" + std::to_string(pid) + ",\"name\":\"" + escape(name) +
+           "\",\"ts\":" + micros(at) + ",\"args\":{\"" + escape(series) + "\":" + v + "}}");
+}
+
+}  // namespace orgsim::testbench
