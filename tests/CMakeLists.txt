@@ -205,3 +205,16 @@ if(ORGSIM_WITH_SYSTEMC)
     ORGSIM_TEST_FIRMWARE_DIR="${ORGSIM_BFIN_DIR}/firmware")
   add_test(NAME organism_config COMMAND organism_test_config)
 endif()
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
+  foreach(case discovery power_fault image_loss determinism sync_quantum bad_config sigint plot)
+    add_test(NAME organism_${case}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/organism/check_organism.py
+              --orgsim $<TARGET_FILE:orgsim>
+              --configs ${CMAKE_SOURCE_DIR}/testbench/configs
+              --tests ${CMAKE_CURRENT_SOURCE_DIR}/organism/configs
+              --firmware ${ORGSIM_BFIN_DIR}/firmware/organism_node.elf
+              --work ${CMAKE_CURRENT_BINARY_DIR}/organism ${case})
+    set_tests_properties(organism_${case} PROPERTIES TIMEOUT 600 LABELS organism
+                         ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+  endforeach()
+endif()

@@ -36,7 +36,7 @@ constexpr const char* kUsage =
     "                        folder (default: the build's bfin-elf firmware folder)\n"
     "  --check               read and check the configuration, build the models, run nothing\n"
     "  --quiet               no summary on stderr\n"
-    "Exit status: 0; 2 for a bad configuration; a module's fault code when one faults;\n"
+    "Exit status: 0; 125 for a bad configuration or option; a module's fault code when one faults;\n"
     "130 when interrupted (outputs are still written).\n";
 
 volatile std::sig_atomic_t g_interrupted = 0;
