@@ -164,6 +164,11 @@ endif()
 # float and, with the cross build, the library against libgcc's soft float.
 add_subdirectory(fastfp)
 
+# The organism protocol engine (firmware/organism), host build: frames,
+# checksum, command-line keys, engines on a simulated lossy network.
+orgsim_gtest(firmware_organism_proto SOURCES firmware/test_organism_proto.cc
+             LIBS orgsim_organism_proto)
+
 # The firmware runtime's examples on the modelled BF537 (tests/firmware,
 # docs/firmware.md "Examples").
 if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)

@@ -14,6 +14,10 @@
 #include <orgsim/organism/proto.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define ORG_TICK_HZ 1000u
 #define ORG_IVG 11u
 #define ORG_TIMER 7u
@@ -92,5 +96,9 @@ void org_marker(const char *name, uint32_t value);
 
 /* "t=S.mmm": seconds since reset with milliseconds, for console lines. */
 void org_print_time(uint32_t ms);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* ORGSIM_ORGANISM_H */

@@ -13,6 +13,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- frame layout (Fig. 7.8) ---------------------------------------------
  * destination MAC (6) | source MAC (6) | frame ID (2, big-endian) | user
  * data | checksum (4). The frame ID is the EtherType field: values >= 0x0600
@@ -257,5 +261,9 @@ int org_engine_received(const struct org_engine *e);
 void org_engine_release(struct org_engine *e, int slot);
 
 const struct org_neighbour *org_engine_find(const struct org_engine *e, uint8_t id);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* ORGSIM_ORGANISM_PROTO_H */
