@@ -50,3 +50,17 @@ if(EXISTS ${ORGSIM_CAMERA_TEST_IMAGE})
   orgsim_firmware_test(camera_capture --camera ${ORGSIM_CAMERA_TEST_IMAGE}
                        --camera-expect $<TARGET_FILE:camera_expect>)
 endif()
+
+# Two modules on one Ethernet cable running organism_node (docs/firmware.md
+# "Organism protocol"): discovery, one camera image to the worker with the
+# host's CRC, and the same with frames lost (retransmission). One TEST per
+# process: a SystemC kernel elaborates once.
+add_executable(organism_pair_test organism_pair_test.cc)
+target_link_libraries(organism_pair_test PRIVATE orgsim_models GTest::gtest)
+foreach(t DiscoveryAndOneImage LostFramesAreRetransmitted)
+  add_test(NAME firmware_organism_pair_${t}
+    COMMAND organism_pair_test ${ORGSIM_BFIN_DIR}/firmware/organism_node.elf
+            --gtest_filter=OrganismPair.${t})
+  set_tests_properties(firmware_organism_pair_${t} PROPERTIES TIMEOUT 300
+                       ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+endforeach()
