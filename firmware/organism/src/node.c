@@ -185,6 +185,9 @@ static int phy_link(unsigned *mbps, int *full) {
 
 int org_start(const struct org_config *cfg) {
   quiet = cfg->quiet;
+  /* printf must not busy-wait on the serial line (87 us a character) in
+   * the middle of the organism's timing and processor usage. */
+  rt_console_async(1);
   const uint16_t id1 = emac_mdio_read(EMAC_PHY_ADDR, 2), id2 = emac_mdio_read(EMAC_PHY_ADDR, 3);
   if (id1 == 0xFFFF || (id1 == 0 && id2 == 0)) {
     printf("organism: no PHY answers at MDIO address %u\n", EMAC_PHY_ADDR);

@@ -37,7 +37,7 @@ int rt_pll_set(unsigned msel, unsigned csel, unsigned ssel) {
   /* The console must not lose a byte half-sent at the old baud rate. */
   const int console = uart_enabled(0);
   const uint32_t baud = console ? uart_baud(0) : 0;
-  if (console) uart_drain(0);
+  if (console) rt_console_flush_polled();
   rt_pll_program(ctl, div, (uint16_t)rt_sdram_rdiv(new_sclk));
   if (console) uart_set_baud(0, baud);
   rt_tick_clocks_changed();

@@ -19,6 +19,11 @@ void rt_nmi_entry(uint32_t retn);
 void rt_tick_interrupt(void);
 void rt_tick_clocks_changed(void);
 
+/* console.c: stdio's output (polled or through the ring) and the way to
+ * empty it by polling from any context (exit, the PLL's divisor change). */
+void rt_console_write(const char *s, unsigned len);
+void rt_console_flush_polled(void);
+
 /* startup.c, from crt0.S at IVG15 */
 void rt_main(void) __attribute__((noreturn));
 

@@ -59,7 +59,7 @@ void rt_main(void) {
 }
 
 void rt_halt(int code) {
-  if (uart_enabled(0)) uart_drain(0);
+  rt_console_flush_polled();
   /* The simulator ends the run here; hardware stays in the loop below. */
   mmr_write32(ORGSIM_CTL_EXIT, (uint32_t)code);
   rt_ssync();

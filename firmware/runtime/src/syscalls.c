@@ -10,6 +10,8 @@
 #include <sys/time.h>
 #include <sys/times.h>
 
+#include "internal.h"
+
 #undef errno
 extern int errno;
 
@@ -39,7 +41,7 @@ int _write(int fd, const void *buf, size_t len) {
     errno = EBADF;
     return -1;
   }
-  uart_write(0, (const char *)buf, (unsigned)len);
+  rt_console_write((const char *)buf, (unsigned)len);
   return (int)len;
 }
 

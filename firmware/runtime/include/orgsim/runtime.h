@@ -58,6 +58,14 @@ void rt_tick_wait(uint32_t n);
 /* Busy-waits about `us` microseconds of CCLK (CYCLES). */
 void rt_delay_us(uint32_t us);
 
+/* Console output (printf, write to fd 1/2): polled by default; with
+ * rt_console_async(1) it goes into a 4 KB ring that UART0's transmit
+ * interrupt (IRQ_UART0_TX) drains, and printf returns at once unless the
+ * ring is full (then it sleeps in IDLE until there is room). exit() and
+ * rt_pll_set() empty the ring first (polled). The fault reports still
+ * write polled, past whatever the ring holds. */
+void rt_console_async(int on);
+
 /* The command line: main(argc, argv) gets argv[0] = "firmware" and then
  * the words of the string a loader left in scratch SRAM with R0 pointing
  * at it (the platform passes `orgsim run ... -- ARGS` and the organism's
