@@ -13,7 +13,9 @@
  *   worker  receives images and reports the CRC-32 of each;
  *   other   (idle, relay, ...) breathes and keeps its table.
  * Every module prints its neighbour table once a simulated second. The
- * program never ends by itself: the organism's run ends it. */
+ * program never ends by itself (a role that fails says so and the module
+ * keeps breathing): the organism's run ends it. Exit code 2: a bad
+ * command line, 1: org_start failed. */
 #include <orgsim/organism.h>
 #include <orgsim/runtime.h>
 #include <stdio.h>
@@ -36,6 +38,7 @@ static int sensor_setup(void) {
   rt_delay_us(2000);                             /* >= 1 ms after reset */
   uint8_t pid = 0, ver = 0;
   if (sccb_read(OV7670, 0x0A, &pid) || sccb_read(OV7670, 0x0B, &ver)) return -1;
+  if (pid != 0x76) return -1; /* PID of the OV7670 (datasheet: 0x76, VER 0x73) */
   for (unsigned k = 0; k < sizeof regs / sizeof regs[0]; ++k) {
     if (sccb_write(OV7670, regs[k][0], regs[k][1])) return -1;
   }
@@ -131,7 +134,12 @@ int main(int argc, char **argv) {
   } else if (strcmp(cfg.role, "worker") == 0) {
     run_worker();
   }
-  if (rc) return rc;
+  if (rc) {
+    /* The role could not go on (no sensor, a capture failed): said on the
+     * console; the module stays in the organism, breathing. */
+    org_marker("role_failed", (uint32_t)rc);
+    printf("organism_node: role %s stopped\n", cfg.role);
+  }
   /* Nothing (more) to do: breathe and keep the table. */
   org_sleep_until(UINT32_MAX);
   return 0;
