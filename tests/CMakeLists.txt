@@ -27,6 +27,10 @@ if(ORGSIM_WITH_SYSTEMC)
     add_test(NAME models_${name} COMMAND models_${name})
     set_tests_properties(models_${name} PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endforeach()
+  # The capture test reads its pcapng files with the real tshark (a
+  # dependency, tools/bootstrap installs it); without it the test fails.
+  find_program(ORGSIM_TSHARK tshark)
+  target_compile_definitions(models_test_pcapng PRIVATE ORGSIM_TSHARK="${ORGSIM_TSHARK}")
   # One platform module with the GNU simulator's conventions, for the GNU
   # suite's tests that need platform devices (models_gnu_suite_mdma).
   add_executable(models_platform_run models/platform_run.cc)
@@ -195,4 +199,14 @@ endif()
 # Booting an LDR stream through the boot ROM model (tests/boot).
 if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
   add_subdirectory(boot)
+endif()
+
+# The organism (testbench/organism): configuration reader, and whole organisms
+# of cross-built firmware through `orgsim run CONFIG.yaml`.
+if(ORGSIM_WITH_SYSTEMC)
+  add_executable(organism_test_config organism/test_config.cc)
+  target_link_libraries(organism_test_config PRIVATE orgsim_config GTest::gtest)
+  target_compile_definitions(organism_test_config PRIVATE
+    ORGSIM_TEST_FIRMWARE_DIR="${ORGSIM_BFIN_DIR}/firmware")
+  add_test(NAME organism_config COMMAND organism_test_config)
 endif()
