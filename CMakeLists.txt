@@ -98,6 +98,13 @@ if(ORGSIM_CROSS)
               --build-dir ${CMAKE_BINARY_DIR} --reps ${ORGSIM_BENCH_REPS}
       USES_TERMINAL VERBATIM)
     add_dependencies(bench_platform orgsim-run orgsim bfin)
+    # Organism speed for 1, 2, 4 and 16 modules (docs/performance.md,
+    # "Organism"): `ninja bench_organism`.
+    add_custom_target(bench_organism
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bench-organism
+              --orgsim $<TARGET_FILE:orgsim> --work ${CMAKE_BINARY_DIR}/bench-organism
+      USES_TERMINAL VERBATIM)
+    add_dependencies(bench_organism orgsim bfin)
   endif()
 endif()
 
