@@ -223,3 +223,12 @@ if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
                          ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endforeach()
 endif()
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
+  add_test(NAME organism_gdb
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/organism/gdb_organism.py
+            $<TARGET_FILE:orgsim> ${ORGSIM_TOOLCHAIN_DIR}/bin/bfin-elf-gdb
+            ${CMAKE_SOURCE_DIR}/testbench/configs/organism4.yaml
+            ${ORGSIM_BFIN_DIR}/firmware/organism_node.elf ${CMAKE_CURRENT_BINARY_DIR}/organism)
+  set_tests_properties(organism_gdb PROPERTIES TIMEOUT 300 LABELS organism
+                       ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+endif()

@@ -15,6 +15,7 @@
 #include "cli.h"
 #include "orgsim/isa/report.h"
 #include "orgsim/models/common/properties.h"
+#include "orgsim/models/gdb/gdb_server.h"
 #include "orgsim/testbench/config.h"
 #include "orgsim/testbench/organism.h"
 
@@ -34,9 +35,13 @@ constexpr const char* kUsage =
     "  --sync-quantum TIME   organism synchronisation window (organism.sync_quantum)\n"
     "  --firmware-dir DIR    where firmware names are looked up after the configuration's\n"
     "                        folder (default: the build's bfin-elf firmware folder)\n"
+    "  --gdb ID=PORT         wait for bfin-elf-gdb on 127.0.0.1:PORT for module ID before\n"
+    "                        running (repeatable); while gdb holds a core, simulated time\n"
+    "                        stops for the whole organism\n"
     "  --check               read and check the configuration, build the models, run nothing\n"
     "  --quiet               no summary on stderr\n"
-    "Exit status: 0; 125 for a bad configuration or option; a module's fault code when one faults;\n"
+    "Exit status: 0; 125 for a bad configuration or option; a module's fault code when one "
+    "faults;\n"
     "130 when interrupted (outputs are still written).\n";
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -62,6 +67,7 @@ int cmd_run_organism(int argc, char** argv) {
   std::string file, out_dir;
   bool quiet = false, check_only = false;
   testbench::ParseOptions options;
+  std::vector<std::pair<unsigned, int>> gdb_ports;
   options.firmware_dirs.push_back(std::string(ORGSIM_DEFAULT_BFIN_DIR) + "/firmware");
   for (int k = 0; k < argc; ++k) {
     std::string a = argv[k];
@@ -104,6 +110,17 @@ int cmd_run_organism(int argc, char** argv) {
         return isa::kExitUsage;
       }
       options.overrides.emplace_back(value.substr(0, e), value.substr(e + 1));
+    } else if (a == "--gdb") {
+      if (!need()) return isa::kExitUsage;
+      unsigned id = 0;
+      int port = -1;
+      char tail = 0;
+      if (std::sscanf(value.c_str(), "%u=%d%c", &id, &port, &tail) != 2 || port < 0 ||
+          port > 65535) {
+        std::fprintf(stderr, "orgsim run: --gdb takes MODULE_ID=PORT, not '%s'\n", value.c_str());
+        return isa::kExitUsage;
+      }
+      gdb_ports.emplace_back(id, port);
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--check") {
@@ -155,6 +172,24 @@ int cmd_run_organism(int argc, char** argv) {
                 config.switch_config.present ? ", a switch" : "",
                 organism->lookahead().to_string().c_str());
     return 0;
+  }
+
+  std::vector<std::unique_ptr<models::GdbServer>> debuggers;
+  for (const auto& [id, port] : gdb_ports) {
+    testbench::Organism::Module* m = organism->module(id);
+    if (!m) {
+      std::fprintf(stderr, "orgsim run: --gdb %u=%d: there is no module %u\n", id, port, id);
+      return isa::kExitUsage;
+    }
+    try {
+      debuggers.push_back(std::make_unique<models::GdbServer>(*m->model, uint16_t(port)));
+      std::fprintf(stderr, "orgsim run: module %u waits for gdb on 127.0.0.1:%u\n", id,
+                   debuggers.back()->port());
+      debuggers.back()->wait_for_client();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "orgsim run: --gdb %u=%d: %s\n", id, port, e.what());
+      return isa::kExitUsage;
+    }
   }
 
   signal(SIGINT, on_sigint);
