@@ -201,6 +201,10 @@ void Organism::build_modules() {
     }
     std::vector<std::string> argv{mc.firmware, "id=" + std::to_string(mc.id), "role=" + mc.role,
                                   "mac=" + mac_text(mc.mac)};
+    // The clocks as a boot loader would leave them: firmware/runtime programs
+    // the PLL from this key (docs/config.md "Clocks").
+    argv.push_back("pll=" + std::to_string(mc.msel) + ":" + std::to_string(mc.csel) + ":" +
+                   std::to_string(mc.ssel));
     for (const std::string& w : split_words(mc.args)) argv.push_back(w);
     m.model->load_elf(m.image, false, argv);
     m.model->pll.preset(uint16_t(mc.msel << PLL_CTL_MSEL_SHIFT),

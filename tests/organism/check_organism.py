@@ -81,8 +81,15 @@ def table_at(console, t):
 def case_discovery(args):
     """Four modules discover each other within 1 s with the configured MACs."""
     out = os.path.join(args.work, "discovery")
+    # Module 4 at 250/125 MHz: the runtime must program the PLL the
+    # configuration asks for (pll= on its command line), not its default.
     run(args, out, os.path.join(args.configs, "organism4.yaml"), "--until", "1.05s",
-        "--set", "modules.1.args=master=1 send_to=2 frames=1")
+        "--set", "modules.1.args=master=1 send_to=2 frames=1",
+        "--set", "modules.4.cclk=250MHz", "--set", "modules.4.sclk=125MHz")
+    clocks = {m["id"]: (m["cclk_hz"], m["sclk_hz"]) for m in load(out, "summary.json")["modules"]}
+    check(clocks == {1: (500000000, 100000000), 2: (500000000, 100000000),
+                     3: (500000000, 100000000), 4: (250000000, 125000000)},
+          "clocks at the end: %s" % clocks)
     roles = {1: "camera", 2: "worker", 3: "worker", 4: "worker"}
     for me in range(1, 5):
         rows = table_at(load(out, "console-m%d.txt" % me), "1.000")

@@ -28,7 +28,7 @@ g = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=
 _, err = sim.communicate(timeout=120)
 print(g.stdout)
 print("--- simulator stderr:\n" + err)
-problems = [e for e in (r"Breakpoint 1, (0x[0-9a-f]+ in )?main \(", r"\$1 = 4",
+problems = [e for e in (r"Breakpoint 1, (0x[0-9a-f]+ in )?main \(", r"\$1 = 5",
                                       r'\$2 = 0x[0-9a-f]+( <[^>]*>)? "id=2"')
             if not re.search(e, g.stdout)]
 if sim.returncode != 0:

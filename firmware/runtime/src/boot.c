@@ -180,11 +180,61 @@ RT_L1_TEXT static void caches_init(void) {
   rt_irq_restore(imask);
 }
 
+/* A decimal number at *p, advancing p; -1 when there is none. */
+RT_L1_TEXT static int32_t boot_number(const char **p) {
+  int32_t v = -1;
+  while (**p >= '0' && **p <= '9' && v < 100000) v = (v < 0 ? 0 : v * 10) + (*(*p)++ - '0');
+  return v;
+}
+
+/* The PLL a loader asks for on the command line: "pll=MSEL:CSEL:SSEL" with
+ * CSEL the divider (1, 2, 4 or 8), as the organism passes its modules'
+ * configured clocks (docs/config.md "Clocks"). Runs before .bss is cleared
+ * and before the C library: plain loops only. Returns 0 and leaves the
+ * defaults when the line has no valid pll= key. */
+RT_L1_TEXT static int boot_pll_request(uint32_t *msel, uint32_t *csel, uint32_t *ssel) {
+  const uint32_t r0 = __rt_boot_r0;
+  if (r0 < BF537_L1_SCRATCH || r0 >= BF537_L1_SCRATCH + BF537_L1_SCRATCH_SIZE) return 0;
+  const char *p = (const char *)r0;
+  const char *end = (const char *)(BF537_L1_SCRATCH + BF537_L1_SCRATCH_SIZE);
+  int word_start = 1;
+  for (; p + 4 < end && *p; ++p) {
+    if (word_start && p[0] == 'p' && p[1] == 'l' && p[2] == 'l' && p[3] == '=') {
+      const char *q = p + 4;
+      const int32_t m = boot_number(&q);
+      if (*q++ != ':') return 0;
+      const int32_t c = boot_number(&q);
+      if (*q++ != ':') return 0;
+      const int32_t s = boot_number(&q);
+      if (m < 1 || m > 64 || s < 1 || s > 15) return 0;
+      uint32_t code = 0;
+      if (c == 1)
+        code = 0;
+      else if (c == 2)
+        code = 1;
+      else if (c == 4)
+        code = 2;
+      else if (c == 8)
+        code = 3;
+      else
+        return 0;
+      *msel = (uint32_t)m;
+      *csel = code;
+      *ssel = (uint32_t)s;
+      return 1;
+    }
+    word_start = *p == ' ';
+  }
+  return 0;
+}
+
 RT_L1_TEXT void rt_reset_init(void) {
   set_vectors();
-  const uint16_t ctl = (uint16_t)(RT_BOOT_MSEL << PLL_CTL_MSEL_SHIFT);
-  const uint16_t div = (uint16_t)(RT_BOOT_CSEL << PLL_DIV_CSEL_SHIFT | RT_BOOT_SSEL);
-  const uint32_t sclk = RT_CLKIN_HZ * RT_BOOT_MSEL / RT_BOOT_SSEL;
+  uint32_t msel = RT_BOOT_MSEL, csel = RT_BOOT_CSEL, ssel = RT_BOOT_SSEL;
+  boot_pll_request(&msel, &csel, &ssel);
+  const uint16_t ctl = (uint16_t)((msel & 63u) << PLL_CTL_MSEL_SHIFT);
+  const uint16_t div = (uint16_t)(csel << PLL_DIV_CSEL_SHIFT | ssel);
+  const uint32_t sclk = RT_CLKIN_HZ * msel / ssel;
   rt_pll_program(ctl, div, (uint16_t)rt_sdram_rdiv(sclk));
   sdram_init(sclk);
   caches_init();

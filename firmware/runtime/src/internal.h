@@ -27,4 +27,7 @@ void rt_console_flush_polled(void);
 /* startup.c, from crt0.S at IVG15 */
 void rt_main(void) __attribute__((noreturn));
 
+/* R0 at reset (crt0 saves it): the loader's command line, if any. */
+extern uint32_t __rt_boot_r0;
+
 #endif /* ORGSIM_RT_INTERNAL_H */
