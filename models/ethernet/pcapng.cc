@@ -112,6 +112,12 @@ void PcapngWriter::record(uint32_t interface, const LinkTap& tap) {
                             tap.frame.seq, tap.fate == FrameFate::Corrupted, tap.frame.bytes});
 }
 
+void PcapngWriter::record_arrived(uint32_t interface, const sc_core::sc_time& time,
+                                  LinkDirection direction, const std::string& origin, uint64_t seq,
+                                  bool crc_error, const std::vector<uint8_t>& bytes) {
+  pending_.push_back(Packet{time, interface, direction, origin, seq, crc_error, bytes});
+}
+
 void PcapngWriter::write_packet(const Packet& p) {
   std::vector<uint8_t> body;
   const uint64_t ts = nanoseconds(p.time);

@@ -123,8 +123,9 @@ void Profiler::write_csv_header(std::FILE* out) {
                "heap_in_use,heap_free,heap_largest_free,heap_high_water\n");
 }
 
-void Profiler::write_csv(std::FILE* out, const std::string& module_id) const {
-  for (const UsageSample& s : samples_) {
+void Profiler::write_csv(std::FILE* out, const std::string& module_id, size_t from) const {
+  for (size_t k = from; k < samples_.size(); ++k) {
+    const UsageSample& s = samples_[k];
     std::fprintf(out, "%s,%.9f,%.9f,%" PRIu64 ",%" PRIu64 ",%.3f,", module_id.c_str(),
                  s.end.to_seconds(), s.length.to_seconds(), s.busy_cycles, s.idle_cycles,
                  s.usage_percent);

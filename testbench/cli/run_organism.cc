@@ -194,27 +194,15 @@ int cmd_run_organism(int argc, char** argv) {
 
   signal(SIGINT, on_sigint);
   const auto wall0 = std::chrono::steady_clock::now();
-  std::string how = "time limit";
   std::string failure;
   try {
     organism->run(&g_interrupted, isatty(STDERR_FILENO) && !quiet);
   } catch (const std::exception& e) {
     failure = e.what();
   }
-  if (!failure.empty()) {
-    how = "error";
-  } else if (g_interrupted) {
-    how = "interrupted";
-  } else if (organism->any_fault()) {
-    how = "module fault";
-  } else if (organism->all_ended()) {
-    how = "all programs ended";
-  } else if (sc_core::sc_time_stamp() < config.until) {
-    how = "idle forever";
-  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  int status = organism->finish(how, wall);
+  int status = organism->finish(wall);
   if (!failure.empty()) {
     std::fprintf(stderr, "orgsim run: simulation error: %s\n", failure.c_str());
     status = isa::kExitTrap;

@@ -331,7 +331,7 @@ void read_module(Reader& r, const YAML::Node& n, size_t index, const ParseOption
   if (n.IsMap() && get(n, "id").IsScalar()) path = "modules." + get(n, "id").Scalar();
   if (!r.keys(n, path,
               {"id", "role", "firmware", "args", "clkin", "cclk", "sclk", "sdram", "caches", "mac",
-               "camera", "properties"})) {
+               "camera", "properties", "rank"})) {
     return;
   }
   ModuleConfig m;
@@ -426,6 +426,11 @@ void read_module(Reader& r, const YAML::Node& n, size_t index, const ParseOption
               "unknown sensor '" + m.camera_sensor + "' (one of none, ov7670, ov9655, ov7725" +
                   (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
     }
+  }
+  uint64_t rank = 0;
+  if (r.uint(n, "rank", path, &rank)) {
+    if (rank > 4095) r.error(get(n, "rank"), path + ".rank", "a rank is 0 to 4095");
+    m.rank = int(rank);
   }
   const YAML::Node props = get(n, "properties");
   if (props.IsDefined()) {
@@ -531,7 +536,8 @@ void read_link(Reader& r, const YAML::Node& n, size_t index, OrganismConfig* c) 
 
 void read_switch(Reader& r, const YAML::Node& n, OrganismConfig* c) {
   if (!n.IsDefined()) return;
-  if (!r.keys(n, "switch", {"name", "ports", "forwarding_latency", "queue_frames", "ageing_time"}))
+  if (!r.keys(n, "switch",
+              {"name", "ports", "forwarding_latency", "queue_frames", "ageing_time", "rank"}))
     return;
   SwitchConfig& s = c->switch_config;
   s.present = true;
@@ -546,6 +552,11 @@ void read_switch(Reader& r, const YAML::Node& n, OrganismConfig* c) {
     r.error(get(n, "ports"), "switch.ports", "a switch has 2 to 64 ports");
   }
   s.ports = unsigned(ports);
+  uint64_t rank = 0;
+  if (r.uint(n, "rank", "switch", &rank)) {
+    if (rank > 4095) r.error(get(n, "rank"), "switch.rank", "a rank is 0 to 4095");
+    s.rank = int(rank);
+  }
   // Timing and sizes are the switch model's own properties.
   for (const char* key : {"forwarding_latency", "queue_frames", "ageing_time"}) {
     std::string v;

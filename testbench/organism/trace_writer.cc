@@ -5,8 +5,42 @@
 
 namespace orgsim::testbench {
 
+bool TraceWriter::open_part(const std::string& path) {
+  close();
+  out_ = std::fopen(path.c_str(), "w");
+  part_ = out_ != nullptr;
+  events_ = 0;
+  return part_;
+}
+
+bool TraceWriter::merge_part(const std::string& path, const sc_core::sc_time& before,
+                             std::string* error) {
+  std::FILE* in = std::fopen(path.c_str(), "r");
+  if (!in) {
+    *error = "cannot read " + path;
+    return false;
+  }
+  std::string line;
+  char buf[65536];
+  while (std::fgets(buf, sizeof buf, in)) {
+    line += buf;
+    if (line.empty() || line.back() != '\n') continue;  // a longer line: read on
+    line.pop_back();
+    unsigned long long ps = 0;
+    int pid = 0, tid = 0, used = 0;
+    if (std::sscanf(line.c_str(), "%llu %d %d %n", &ps, &pid, &tid, &used) == 3 && used > 0) {
+      const sc_core::sc_time ts = sc_core::sc_time::from_value(ps);
+      if (ts < before) hold(ts, pid, tid, line.substr(size_t(used)));
+    }
+    line.clear();
+  }
+  std::fclose(in);
+  return true;
+}
+
 bool TraceWriter::open(const std::string& path) {
   close();
+  part_ = false;
   out_ = std::fopen(path.c_str(), "w");
   if (!out_) return false;
   std::fputs("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n", out_);
@@ -17,11 +51,13 @@ bool TraceWriter::open(const std::string& path) {
 void TraceWriter::close() {
   if (!out_) return;
   release(sc_core::sc_max_time());
-  for (const Held& h : held_) {  // those at sc_max_time itself
-    begin_event();
-    std::fputs(h.text.c_str(), out_);
-  }
+  for (const Held& h : held_) write_held(h);  // those at sc_max_time itself
   held_.clear();
+  if (part_) {
+    std::fclose(out_);
+    out_ = nullptr;
+    return;
+  }
   std::fputs("\n]}\n", out_);
   std::fclose(out_);
   out_ = nullptr;
@@ -45,12 +81,19 @@ void TraceWriter::release(const sc_core::sc_time& watermark) {
   };
   std::sort(held_.begin(), held_.end(), before);
   size_t n = 0;
-  while (n < held_.size() && held_[n].ts < watermark) {
-    begin_event();
-    std::fputs(held_[n].text.c_str(), out_);
-    ++n;
-  }
+  while (n < held_.size() && held_[n].ts < watermark) write_held(held_[n++]);
   held_.erase(held_.begin(), held_.begin() + long(n));
+}
+
+void TraceWriter::write_held(const Held& h) {
+  if (part_) {
+    std::fprintf(out_, "%llu %d %d %s\n", static_cast<unsigned long long>(h.ts.value()), h.pid,
+                 h.tid, h.text.c_str());
+    ++events_;
+    return;
+  }
+  begin_event();
+  std::fputs(h.text.c_str(), out_);
 }
 
 void TraceWriter::begin_event() {
@@ -83,7 +126,7 @@ std::string TraceWriter::micros(const sc_core::sc_time& t) {
 }
 
 void TraceWriter::process_name(int pid, const std::string& name, int sort_index) {
-  if (!out_) return;
+  if (!out_ || part_) return;
   begin_event();
   std::fprintf(
       out_,
@@ -97,7 +140,7 @@ void TraceWriter::process_name(int pid, const std::string& name, int sort_index)
 }
 
 void TraceWriter::thread_name(int pid, int tid, const std::string& name) {
-  if (!out_) return;
+  if (!out_ || part_) return;
   begin_event();
   std::fprintf(
       out_,

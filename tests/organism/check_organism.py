@@ -212,12 +212,14 @@ def case_sync_quantum(args):
         differ = same_outputs(outs[0], other)
         check(not differ, "%s and %s differ in %s" % (outs[0], other, differ))
     s = load(outs[0], "summary.json")
-    check(abs(s["sync_quantum_seconds"] - s["lookahead_seconds"]) < 1e-12 and
-          abs(s["lookahead_seconds"] - 5.77e-6) < 1e-12, "auto window: %s" % s)
-    # A window above the lookahead is refused before anything runs.
-    p = run(args, os.path.join(args.work, "quantum_big"), os.path.join(args.configs, "organism4.yaml"),
-            "--sync-quantum", "10us", expect=125)
-    check("exceeds the lookahead" in p.stderr, p.stderr)
+    # auto: 1 ns below the lookahead (a 64-byte frame at 100 Mbit/s + 10 ns).
+    check(abs(s["lookahead_seconds"] - 5.77e-6) < 1e-12 and
+          abs(s["sync_quantum_seconds"] - 5.769e-6) < 1e-12, "auto window: %s" % s)
+    # A window not below the lookahead is refused before anything runs.
+    for q in ("10us", "5.77us"):
+        p = run(args, os.path.join(args.work, "quantum_big"),
+                os.path.join(args.configs, "organism4.yaml"), "--sync-quantum", q, expect=125)
+        check("is not below the lookahead" in p.stderr, p.stderr)
 
 
 def case_bad_config(args):

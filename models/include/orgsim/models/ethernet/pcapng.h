@@ -37,6 +37,13 @@ class PcapngWriter {
   uint32_t attach(EthernetLink& link);
   // The tap call (attach() installs it); public for other frame sources.
   void record(uint32_t interface, const LinkTap& tap);
+  // A frame that arrived, captured elsewhere (a distributed run's part
+  // files): the same as record() of an arrived frame.
+  void record_arrived(uint32_t interface, const sc_core::sc_time& time, LinkDirection direction,
+                      const std::string& origin, uint64_t seq, bool crc_error,
+                      const std::vector<uint8_t>& bytes);
+  // Counts a frame lost on a link (not captured) that was reported elsewhere.
+  void count_not_captured(uint64_t n) { not_captured_ += n; }
 
   // Writes the buffered frames captured before `complete_before` (those at
   // or after it may still be joined by frames of the same time) and

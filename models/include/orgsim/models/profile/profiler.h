@@ -65,7 +65,8 @@ class Profiler : public sc_core::sc_module {
   const std::vector<UsageSample>& samples() const { return samples_; }
   const sc_core::sc_time& window() const { return window_.get(); }
   // usage.csv: one row per window.
-  void write_csv(std::FILE* out, const std::string& module_id) const;
+  // The rows of samples from index `from` on (a run writing as it goes).
+  void write_csv(std::FILE* out, const std::string& module_id, size_t from = 0) const;
   static void write_csv_header(std::FILE* out);
   // An allocation failure the firmware reported (time, size).
   struct AllocFailure {

@@ -55,6 +55,7 @@ struct ModuleConfig {
   std::string camera_source;  // empty: the platform's default source
   // Any model property of this module, relative to it ("core.quantum").
   std::map<std::string, std::string> properties;
+  int rank = -1;  // the MPI rank pinned for it, or -1: the partitioner's choice
   SourcePos pos;
 };
 
@@ -82,6 +83,7 @@ struct SwitchConfig {
   std::string name = "switch";
   unsigned ports = 8;
   std::map<std::string, std::string> properties;  // relative to the switch
+  int rank = -1;                                  // the MPI rank pinned for it, or -1 (rank 0)
   SourcePos pos;
 };
 

@@ -1,15 +1,19 @@
 // The organism: BF537 modules, Ethernet links and a switch built from an
-// OrganismConfig in one SystemC kernel, with the faults it schedules and the
-// outputs it writes (docs/organism.md).
+// OrganismConfig, with the faults it schedules and the outputs it writes
+// (docs/organism.md). In a distributed run (docs/scale.md) every MPI rank
+// builds one Organism with the modules the partition gives it; the ends of
+// links on other ranks are proxy ports, and frames cross between ranks at
+// the same window boundaries at which they cross between modules in one
+// process.
 //
-// Synchronisation: every frame crosses between modules through the
-// organism's hand-over, at the end of the synchronisation window in which it
-// was sent (windows of `sync_quantum`, at most the lookahead = the smallest
-// link latency). A frame's last bit reaches the far end no sooner than the
-// lookahead after it started, so a hand-over at the window's end is never
-// late and the results do not depend on the window (tested with three).
-// Frames handed over together go in (arrival end, receiving port name,
-// origin port name, origin's sequence number) order, never host order.
+// Synchronisation: every frame is handed to its receiving port at the end
+// of the synchronisation window (`sync_quantum`, below the lookahead = the
+// smallest link latency) in which it was sent. A frame's last bit reaches
+// the far end no sooner than the lookahead after it started and receivers
+// act on a frame at its last bit, so the hand-over is never late and the
+// results depend neither on the window nor on the number of ranks. Frames
+// handed over together go in (arrival end, receiving port name, origin port
+// name, origin's sequence number) order, never host order.
 #pragma once
 
 #include <array>
@@ -34,31 +38,62 @@
 
 namespace orgsim::testbench {
 
-struct LinkCounts {
-  uint64_t frames = 0, bytes = 0, delivered = 0, dropped = 0, corrupted = 0, lost_while_down = 0;
+// Which rank simulates which module (and the switch).
+struct Partition {
+  int rank = 0, ranks = 1;
+  std::map<unsigned, int> module_rank;
+  int switch_rank = 0;
+  bool distributed() const { return ranks > 1; }
+  bool local(unsigned module_id) const { return module_rank.at(module_id) == rank; }
+  bool switch_local() const { return switch_rank == rank; }
+  std::string describe(const OrganismConfig& c) const;  // "rank 0: 1, 3, switch sw; rank 1: 2, 4"
+};
+// Pinned ranks from the configuration, the rest by a cost estimate
+// (docs/scale.md "Partitioning"). Throws ConfigError for a pinned rank
+// outside 0..ranks-1 or a half-duplex link between ranks.
+Partition make_partition(const OrganismConfig& config, int ranks);
+
+// Frames between ranks at window boundaries, and the ranks' stop flags.
+class Exchange {
+ public:
+  virtual ~Exchange() = default;
+  struct Frame {
+    int rank = 0;      // destination (sending) / source (received)
+    std::string port;  // the receiving port's name
+    models::EthFrame frame;
+  };
+  // Sends `out` to their ranks, returns the frames other ranks sent here;
+  // *flags becomes the OR of every rank's flags.
+  virtual std::vector<Frame> exchange(const std::vector<Frame>& out, uint32_t* flags) = 0;
+  // Waits for every rank (end of the run).
+  virtual void barrier() = 0;
 };
 
-// Not itself a SystemC module, so that the modules are top-level objects
-// named m<id> and their properties m<id>.core.quantum and so on.
 class Organism {
  public:
-  // Builds the models; model property problems throw ConfigError. Outputs go
-  // to out_dir (created by the caller).
-  Organism(const OrganismConfig& config, const std::string& out_dir);
+  // Builds the models of this rank; model property problems throw
+  // ConfigError. Outputs go to out_dir (created by the caller). With a
+  // partition of rank -1 nothing is simulated here: the object only merges
+  // the part files of a distributed run (merge_parts).
+  Organism(const OrganismConfig& config, const std::string& out_dir,
+           const Partition& partition = {}, Exchange* exchange = nullptr);
   ~Organism();
 
   const OrganismConfig& config() const { return config_; }
+  const Partition& partition() const { return partition_; }
   const sc_core::sc_time& lookahead() const { return lookahead_; }
   const sc_core::sc_time& sync_quantum() const { return sync_quantum_; }
 
   struct Module {
     const ModuleConfig* config = nullptr;
-    std::unique_ptr<models::Bf537Module> model;
+    bool local = false;
+    std::unique_ptr<models::Bf537Module> model;  // local modules only
     std::unique_ptr<models::Profiler> profiler;
     isa::ElfImage image;
     int link = -1;                // index into links(), or -1
     sc_core::sc_time busy_since;  // start of the busy span in progress
     sc_core::sc_time off_since;
+    bool powered = true;
     std::string end = "running";  // how the program ended
     int exit_status = 0;
     bool fault = false;  // ended by a fault: the run stops
@@ -71,12 +106,21 @@ class Organism {
   models::EthernetSwitch* ethernet_switch() { return switch_.get(); }
 
   // Runs to config().until, or until every module's program has ended, a
-  // module faults, or *interrupted becomes non-zero (checked between slices
-  // of simulated time). Progress on stderr when `progress`.
+  // module faults, nothing can happen any more or *interrupted becomes
+  // non-zero — each looked at every 1 ms of simulated time, on every rank
+  // alike. Progress on stderr when `progress`.
   void run(volatile std::sig_atomic_t* interrupted, bool progress);
-  // Writes usage.csv, summary.json, summary.txt and closes trace.json and
-  // ethernet.pcap. Returns the run's exit status.
-  int finish(const std::string& how_it_ended, double wall_seconds);
+  // How the run ended ("time limit", "interrupted", ...), the same on every rank.
+  const std::string& ending() const { return ending_; }
+  // Writes the outputs (one process) or this rank's part files (distributed)
+  // and returns the run's exit status.
+  int finish(double wall_seconds);
+  // Rank 0 of a distributed run, after every rank's finish(): the outputs
+  // from the part files of `ranks` ranks, as one process would have written
+  // them. `complete_before`: only what was complete then (a run a rank did
+  // not finish). Returns the exit status; problems go to *error.
+  int merge_parts(int ranks, double wall_seconds, const sc_core::sc_time& complete_before,
+                  const std::string& how, std::string* error);
   bool any_fault() const;
   bool all_ended() const;
   struct AppliedFault {
@@ -84,63 +128,65 @@ class Organism {
     std::string what;
   };
   const std::vector<AppliedFault>& applied_faults() const { return applied_; }
-  uint64_t frames_handed_over() const { return handed_over_; }
-  // summary.txt's text, after finish().
+  // summary.txt's text, after finish() or merge_parts().
   const std::string& summary_text() const { return last_summary_; }
 
  private:
   void build_modules();
   void build_ethernet();
   void wire_observers(Module& m);
-  void handover_thread();
   void fault_thread();
   void apply(const FaultConfig& f);
-  void set_module_carrier(Module& m, bool carrier);
   void set_end_carrier(const Endpoint& e, bool carrier);
+  // Frames sent in the window now ending to their ports (other ranks' through
+  // the exchange, which also combines the ranks' stop flags).
+  void hand_over(uint32_t* flags);
   void on_tap(size_t link_index, const models::LinkTap& tap);
-  // No trace event still to come starts before this time.
-  sc_core::sc_time trace_watermark() const;
-  sc_core::sc_time max_propagation_;
   void progress_line(double wall);
   int pid_of_port(const std::string& port_name, int* tid) const;
+  std::string port_name(const Endpoint& e) const;
+  // No trace event still to come starts before this time.
+  sc_core::sc_time trace_watermark() const;
+  void flush_outputs(bool all);
+  void close_spans();
+  std::string part(const std::string& what) const;  // DIR/<what>.rank<r>.part
+  // summary.json/.txt from the per-module and per-link pieces.
+  struct Pieces;
+  Pieces local_pieces() const;
+  int write_summary(const Pieces& p, double wall, const std::string& how,
+                    const sc_core::sc_time& end);
 
   OrganismConfig config_;
   std::string out_dir_;
+  Partition partition_;
+  Exchange* exchange_ = nullptr;
   std::vector<Module> modules_;
   std::vector<std::unique_ptr<models::EthernetLink>> links_;
   std::unique_ptr<models::EthernetSwitch> switch_;
-  sc_core::sc_time lookahead_, sync_quantum_;
+  // Stand-ins for ports another rank simulates, by name, and their rank.
+  std::map<std::string, std::unique_ptr<models::EthernetPort>> proxies_;
+  std::map<std::string, int> proxy_rank_;
+  std::map<std::string, models::EthernetPort*> local_ports_;
+  sc_core::sc_time lookahead_, sync_quantum_, max_propagation_;
 
   struct Handover {
     models::EthernetPort* to;
     models::EthFrame frame;
   };
   std::vector<Handover> pending_;
-  sc_core::sc_event pending_event_;
   uint64_t handed_over_ = 0;
+  std::string ending_ = "time limit";
 
   std::vector<AppliedFault> applied_;
   TraceWriter trace_;
   std::unique_ptr<models::PcapngWriter> pcap_;
-  std::vector<uint32_t> pcap_interface_;  // per link
-  struct EthernetEvent {
-    sc_core::sc_time end;
-    size_t link;
-    models::LinkDirection direction;
-    std::string origin;
-    uint64_t seq;
-    models::FrameFate fate;
-    sc_core::sc_time start;       // at the receiving end
-    std::vector<uint8_t> header;  // the first 14 bytes
-    size_t bytes;
-    std::string from, to;  // port names
-  };
-  void write_ethernet_event(const EthernetEvent& e);
+  std::FILE* pcap_part_ = nullptr;  // distributed: this rank's captured frames
+  uint64_t not_captured_ = 0;
   // Per link and direction: frames that arrived (captured) and their bytes.
   std::vector<std::array<std::pair<uint64_t, uint64_t>, 2>> arrived_;
   std::map<std::string, std::pair<int, int>> port_track_;  // port name -> pid, tid
   std::string last_summary_;
-  // The organism's own processes (hand-over, faults).
+  // The organism's own process (faults at their times).
   class Processes;
   std::unique_ptr<Processes> processes_;
 };

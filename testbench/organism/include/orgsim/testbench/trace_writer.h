@@ -24,6 +24,13 @@ class TraceWriter {
   TraceWriter& operator=(const TraceWriter&) = delete;
 
   bool open(const std::string& path);
+  // A part of a distributed run: release() writes "<ps> <pid> <tid> <event>"
+  // lines, metadata is left to the merge, close() adds nothing. merge()
+  // then writes the events of every part as one open() file would.
+  bool open_part(const std::string& path);
+  // Holds every event of the part files (complete up to `before`) for the
+  // next release/close of this writer.
+  bool merge_part(const std::string& path, const sc_core::sc_time& before, std::string* error);
   bool is_open() const { return out_ != nullptr; }
   void close();
   void flush();
@@ -62,7 +69,9 @@ class TraceWriter {
     std::string text;
   };
   std::vector<Held> held_;
+  void write_held(const Held& h);
   std::FILE* out_ = nullptr;
+  bool part_ = false;
   uint64_t events_ = 0;
 };
 
