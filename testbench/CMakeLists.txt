@@ -6,8 +6,10 @@ add_library(orgsim_config STATIC organism/config.cc)
 target_include_directories(orgsim_config PUBLIC organism/include)
 target_link_libraries(orgsim_config PUBLIC orgsim_models yaml-cpp)
 
-add_library(orgsim_testbench STATIC organism/organism.cc organism/trace_writer.cc)
-target_link_libraries(orgsim_testbench PUBLIC orgsim_config)
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(orgsim_testbench STATIC organism/organism.cc organism/trace_writer.cc
+  organism/mpi_exchange.cc)
+target_link_libraries(orgsim_testbench PUBLIC orgsim_config MPI::MPI_CXX)
 
 add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc
   cli/run_module.cc cli/run_organism.cc cli/plot.cc cli/ldr.cc)

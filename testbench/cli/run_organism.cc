@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "orgsim/models/common/properties.h"
 #include "orgsim/models/gdb/gdb_server.h"
 #include "orgsim/testbench/config.h"
+#include "orgsim/testbench/mpi_exchange.h"
 #include "orgsim/testbench/organism.h"
 
 namespace orgsim::cli {
@@ -38,11 +40,16 @@ constexpr const char* kUsage =
     "  --gdb ID=PORT         wait for bfin-elf-gdb on 127.0.0.1:PORT for module ID before\n"
     "                        running (repeatable); while gdb holds a core, simulated time\n"
     "                        stops for the whole organism\n"
+    "  --ranks N             split the organism over N MPI ranks (starts mpirun; the outputs\n"
+    "                        are the same bytes as one process's, docs/scale.md)\n"
     "  --check               read and check the configuration, build the models, run nothing\n"
     "  --quiet               no summary on stderr\n"
     "Exit status: 0; 125 for a bad configuration or option; a module's fault code when one "
     "faults;\n"
-    "130 when interrupted (outputs are still written).\n";
+    "130 when interrupted (outputs are still written); 3 when a rank was lost.\n";
+
+// A rank of a distributed run was lost (killed, crashed).
+constexpr int kExitRankLost = 3;
 
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_sigint(int) { g_interrupted = 1; }
@@ -59,6 +66,120 @@ bool make_dirs(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+std::string pid_path(const std::string& out_dir, int rank) {
+  return out_dir + "/pid.rank" + std::to_string(rank) + ".part";
+}
+
+// Which process is which rank (the tests kill one; the launcher names it).
+void write_pid_file(const std::string& out_dir, int rank) {
+  if (std::FILE* f = std::fopen(pid_path(out_dir, rank).c_str(), "w")) {
+    std::fprintf(f, "%d\n", int(getpid()));
+    std::fclose(f);
+  }
+}
+
+// `orgsim run CONFIG --ranks N`: starts mpirun with this program as its N
+// ranks, with the options a container or CI needs (root allowed,
+// oversubscription, shared memory only), and when a rank did not finish,
+// merges what every rank had completed and names the lost rank.
+int launch_ranks(int ranks, int argc, char** argv, const testbench::OrganismConfig& config,
+                 const std::string& out_dir, bool quiet) {
+  testbench::Partition partition;
+  try {
+    partition = testbench::make_partition(config, ranks);
+  } catch (const testbench::ConfigError& e) {
+    for (const std::string& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    return isa::kExitUsage;
+  }
+  for (int r = 0; r < ranks; ++r) std::remove(pid_path(out_dir, r).c_str());
+  std::vector<std::string> args{"mpirun",
+                                "-n",
+                                std::to_string(ranks),
+                                "--oversubscribe",
+                                "--bind-to",
+                                "none",
+                                "--mca",
+                                "btl",
+                                "self,vader",
+                                "--mca",
+                                "btl_vader_single_copy_mechanism",
+                                "none",
+                                self_dir() + "/orgsim",
+                                "run"};
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--ranks") {
+      ++k;
+      continue;
+    }
+    if (a.rfind("--ranks=", 0) == 0) continue;
+    args.push_back(a);
+  }
+  if (std::find(args.begin(), args.end(), "--out") == args.end()) {
+    args.push_back("--out");
+    args.push_back(out_dir);
+  }
+  // Open MPI refuses root unless told twice; orgsim says it, not the user.
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  setenv("OMPI_MCA_btl_base_warn_component_unused", "0", 1);
+  const int status = run_child(args);
+  // A run whose ranks all finished leaves no part files behind.
+  std::vector<int> unfinished;
+  for (int r = 0; r < ranks; ++r) {
+    const std::string summary = out_dir + "/summary.rank" + std::to_string(r) + ".part";
+    struct stat st {};
+    if (stat((out_dir + "/progress.rank" + std::to_string(r) + ".part").c_str(), &st) == 0 &&
+        stat(summary.c_str(), &st) != 0) {
+      unfinished.push_back(r);
+    }
+  }
+  if (unfinished.empty()) return status;
+  // A rank was lost: the outputs up to what every rank had completed.
+  sc_core::sc_time complete = sc_core::sc_max_time();
+  for (int r = 0; r < ranks; ++r) {
+    if (std::FILE* f =
+            std::fopen((out_dir + "/progress.rank" + std::to_string(r) + ".part").c_str(), "r")) {
+      unsigned long long ps = 0;
+      if (std::fscanf(f, "%llu", &ps) == 1 && sc_core::sc_time::from_value(ps) < complete) {
+        complete = sc_core::sc_time::from_value(ps);
+      }
+      std::fclose(f);
+    } else {
+      complete = sc_core::SC_ZERO_TIME;
+    }
+  }
+  std::string lost;
+  for (int r : unfinished) {
+    std::string ids;
+    for (const testbench::ModuleConfig& m : config.modules) {
+      if (partition.module_rank.at(m.id) == r)
+        ids += (ids.empty() ? "" : ", ") + std::to_string(m.id);
+    }
+    if (config.switch_config.present && partition.switch_rank == r) {
+      ids += (ids.empty() ? "" : ", ") + std::string("switch ") + config.switch_config.name;
+    }
+    lost += (lost.empty() ? "" : "; ") + std::string("rank ") + std::to_string(r) + " (modules " +
+            (ids.empty() ? "none" : ids) + ")";
+  }
+  std::fprintf(stderr,
+               "orgsim run: the run ended without %s (mpirun exit status %d); the outputs hold "
+               "what every rank had completed, up to %.6f s simulated\n",
+               lost.c_str(), status, complete.to_seconds());
+  partition.rank = -1;  // merge only
+  try {
+    testbench::Organism merger(config, out_dir, partition, nullptr);
+    std::string error;
+    merger.merge_parts(ranks, 0, complete, "lost " + lost, &error);
+    if (!error.empty()) std::fprintf(stderr, "orgsim run: merge: %s\n", error.c_str());
+    if (!quiet) std::fputs(merger.summary_text().c_str(), stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orgsim run: merging the parts failed: %s\n", e.what());
+  }
+  for (int r = 0; r < ranks; ++r) std::remove(pid_path(out_dir, r).c_str());
+  return kExitRankLost;
+}
+
 }  // namespace
 
 int cmd_run_organism(int argc, char** argv) {
@@ -66,6 +187,7 @@ int cmd_run_organism(int argc, char** argv) {
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   std::string file, out_dir;
   bool quiet = false, check_only = false;
+  int ranks = 1;
   testbench::ParseOptions options;
   std::vector<std::pair<unsigned, int>> gdb_ports;
   options.firmware_dirs.push_back(std::string(ORGSIM_DEFAULT_BFIN_DIR) + "/firmware");
@@ -121,6 +243,16 @@ int cmd_run_organism(int argc, char** argv) {
         return isa::kExitUsage;
       }
       gdb_ports.emplace_back(id, port);
+    } else if (a == "--ranks") {
+      if (!need()) return isa::kExitUsage;
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (!end || *end || n < 1 || n > 1024) {
+        std::fprintf(stderr, "orgsim run: --ranks takes a number of MPI ranks, not '%s'\n",
+                     value.c_str());
+        return isa::kExitUsage;
+      }
+      ranks = int(n);
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--check") {
@@ -155,22 +287,55 @@ int cmd_run_organism(int argc, char** argv) {
     return isa::kExitUsage;
   }
 
+  if (ranks > 1) return launch_ranks(ranks, argc, argv, config, out_dir, quiet);
+
+  // Under mpirun: this process is one rank of a distributed run.
+  std::unique_ptr<testbench::MpiExchange> mpi;
+  testbench::Partition partition;
+  if (testbench::MpiExchange::launched_by_mpirun()) {
+    mpi = std::make_unique<testbench::MpiExchange>(nullptr, nullptr);
+    if (mpi->size() > 1) {
+      try {
+        partition = testbench::make_partition(config, mpi->size());
+      } catch (const testbench::ConfigError& e) {
+        if (mpi->rank() == 0) {
+          for (const std::string& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+        }
+        return isa::kExitUsage;
+      }
+      partition.rank = mpi->rank();
+      write_pid_file(out_dir, mpi->rank());
+    }
+  }
+  const bool distributed = partition.distributed();
+  const bool rank0 = partition.rank == 0;
+
   std::unique_ptr<testbench::Organism> organism;
+  std::string build_error;
   try {
-    organism = std::make_unique<testbench::Organism>(config, out_dir);
+    organism = std::make_unique<testbench::Organism>(config, out_dir, partition,
+                                                     distributed ? mpi.get() : nullptr);
   } catch (const testbench::ConfigError& e) {
-    for (const std::string& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "orgsim run: %s: nothing was simulated\n", file.c_str());
-    return isa::kExitUsage;
+    for (const std::string& m : e.messages()) build_error += m + "\n";
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "orgsim run: %s: %s; nothing was simulated\n", file.c_str(), e.what());
+    build_error = std::string(e.what()) + "\n";
+  }
+  // Every rank builds its part; all go on only if all could.
+  const bool all_built = distributed ? mpi->all_ok(build_error.empty()) : build_error.empty();
+  if (!all_built) {
+    if (!build_error.empty()) {
+      std::fprintf(stderr, "%s", build_error.c_str());
+      std::fprintf(stderr, "orgsim run: %s: nothing was simulated\n", file.c_str());
+    }
     return isa::kExitUsage;
   }
   if (check_only) {
-    std::printf("%s: %zu modules, %zu links%s, lookahead %s; configuration is valid\n",
-                file.c_str(), config.modules.size(), config.links.size(),
-                config.switch_config.present ? ", a switch" : "",
-                organism->lookahead().to_string().c_str());
+    if (rank0) {
+      std::printf("%s: %zu modules, %zu links%s, lookahead %s; configuration is valid\n",
+                  file.c_str(), config.modules.size(), config.links.size(),
+                  config.switch_config.present ? ", a switch" : "",
+                  organism->lookahead().to_string().c_str());
+    }
     return 0;
   }
 
@@ -181,6 +346,7 @@ int cmd_run_organism(int argc, char** argv) {
       std::fprintf(stderr, "orgsim run: --gdb %u=%d: there is no module %u\n", id, port, id);
       return isa::kExitUsage;
     }
+    if (!m->local) continue;  // its rank serves it
     try {
       debuggers.push_back(std::make_unique<models::GdbServer>(*m->model, uint16_t(port)));
       std::fprintf(stderr, "orgsim run: module %u waits for gdb on 127.0.0.1:%u\n", id,
@@ -200,21 +366,35 @@ int cmd_run_organism(int argc, char** argv) {
   } catch (const std::exception& e) {
     failure = e.what();
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   int status = organism->finish(wall);
   if (!failure.empty()) {
-    std::fprintf(stderr, "orgsim run: simulation error: %s\n", failure.c_str());
-    status = isa::kExitTrap;
+    std::fprintf(stderr, "orgsim run: %ssimulation error: %s\n",
+                 distributed ? ("rank " + std::to_string(partition.rank) + ": ").c_str() : "",
+                 failure.c_str());
+    return isa::kExitTrap;  // a distributed run: the launcher merges what was complete
+  }
+  if (distributed) {
+    mpi->barrier();  // every rank's parts are complete
+    wall = mpi->max_over_ranks(wall);
+    if (rank0) {
+      std::string error;
+      status = organism->merge_parts(partition.ranks, wall, sc_core::sc_max_time(),
+                                     organism->ending(), &error);
+      if (!error.empty()) std::fprintf(stderr, "orgsim run: merge: %s\n", error.c_str());
+      std::remove(pid_path(out_dir, 0).c_str());
+    }
+    std::remove(pid_path(out_dir, partition.rank).c_str());
+    status = mpi->broadcast_status(status);
   }
   for (auto& m : organism->modules()) {
-    if (m.fault) std::fprintf(stderr, "orgsim run: %s", m.fault_report.c_str());
+    if (m.local && m.fault) std::fprintf(stderr, "orgsim run: %s", m.fault_report.c_str());
   }
-  if (g_interrupted) {
+  if (g_interrupted && rank0) {
     std::fprintf(stderr, "orgsim run: interrupted at %.6f s simulated; outputs written\n",
                  sc_core::sc_time_stamp().to_seconds());
   }
-  if (!quiet) {
+  if (!quiet && rank0) {
     std::fputs(organism->summary_text().c_str(), stderr);
     std::fprintf(stderr, "orgsim run: outputs in %s\n", out_dir.c_str());
   }

@@ -1176,7 +1176,8 @@ int Organism::merge_parts(int ranks, double wall, const sc_time& complete_before
         while (std::fgets(line, sizeof line, in)) {
           double t = 0;
           const char* comma = std::strchr(line, ',');
-          if (comma && std::sscanf(comma + 1, "%lf", &t) == 1 &&
+          if (complete_before < sc_core::sc_max_time() && comma &&
+              std::sscanf(comma + 1, "%lf", &t) == 1 &&
               sc_time(t, sc_core::SC_SEC) > complete_before + sc_time(1, sc_core::SC_NS)) {
             continue;  // after what every rank completed
           }
