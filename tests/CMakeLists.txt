@@ -232,3 +232,21 @@ if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
   set_tests_properties(organism_gdb PROPERTIES TIMEOUT 300 LABELS organism
                        ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 endif()
+# Organisms over Open MPI ranks (docs/scale.md): byte-identical to one process,
+# and a killed rank.
+if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
+  foreach(cfg organism4 line16)
+    add_test(NAME organism_ranks_${cfg}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/organism/check_ranks.py
+              --orgsim $<TARGET_FILE:orgsim> --work ${CMAKE_CURRENT_BINARY_DIR}/organism
+              same ${CMAKE_SOURCE_DIR}/testbench/configs/${cfg}.yaml 0.25s)
+    set_tests_properties(organism_ranks_${cfg} PROPERTIES TIMEOUT 900 LABELS "organism;mpi"
+                         RUN_SERIAL TRUE ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+  endforeach()
+  add_test(NAME organism_ranks_killed
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/organism/check_ranks.py
+            --orgsim $<TARGET_FILE:orgsim> --work ${CMAKE_CURRENT_BINARY_DIR}/organism
+            killed ${CMAKE_SOURCE_DIR}/testbench/configs/organism4.yaml)
+  set_tests_properties(organism_ranks_killed PROPERTIES TIMEOUT 900 LABELS "organism;mpi"
+                       RUN_SERIAL TRUE ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+endif()

@@ -1,5 +1,6 @@
 // `orgsim run CONFIG.yaml`: an organism of BF537 modules on Ethernet from a
 // configuration file (docs/config.md), with its outputs in a folder.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -53,6 +54,15 @@ constexpr int kExitRankLost = 3;
 
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_sigint(int) { g_interrupted = 1; }
+
+// A rank that mpirun terminates (because another rank was lost) leaves a
+// mark, so the launcher can tell the lost rank from the ones stopped after it.
+char g_terminated_path[4096];
+void on_sigterm(int) {
+  const int fd = open(g_terminated_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) close(fd);
+  _exit(143);
+}
 
 bool make_dirs(const std::string& path) {
   std::string partial;
@@ -124,17 +134,19 @@ int launch_ranks(int ranks, int argc, char** argv, const testbench::OrganismConf
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
   setenv("OMPI_MCA_btl_base_warn_component_unused", "0", 1);
   const int status = run_child(args);
-  // A run whose ranks all finished leaves no part files behind.
-  std::vector<int> unfinished;
+  // A run whose ranks all finished leaves no part files behind. A rank that
+  // did not finish and was not terminated by mpirun is the one lost.
+  std::vector<int> unfinished, terminated;
   for (int r = 0; r < ranks; ++r) {
-    const std::string summary = out_dir + "/summary.rank" + std::to_string(r) + ".part";
-    struct stat st {};
-    if (stat((out_dir + "/progress.rank" + std::to_string(r) + ".part").c_str(), &st) == 0 &&
-        stat(summary.c_str(), &st) != 0) {
-      unfinished.push_back(r);
-    }
+    auto exists = [&](const char* what) {
+      struct stat st {};
+      return stat((out_dir + "/" + what + ".rank" + std::to_string(r) + ".part").c_str(), &st) == 0;
+    };
+    if (!exists("progress") || exists("summary")) continue;
+    (exists("terminated") ? terminated : unfinished).push_back(r);
   }
-  if (unfinished.empty()) return status;
+  if (unfinished.empty() && terminated.empty()) return status;
+  if (unfinished.empty()) unfinished = terminated;
   // A rank was lost: the outputs up to what every rank had completed.
   sc_core::sc_time complete = sc_core::sc_max_time();
   for (int r = 0; r < ranks; ++r) {
@@ -176,7 +188,10 @@ int launch_ranks(int ranks, int argc, char** argv, const testbench::OrganismConf
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orgsim run: merging the parts failed: %s\n", e.what());
   }
-  for (int r = 0; r < ranks; ++r) std::remove(pid_path(out_dir, r).c_str());
+  for (int r = 0; r < ranks; ++r) {
+    std::remove(pid_path(out_dir, r).c_str());
+    std::remove((out_dir + "/terminated.rank" + std::to_string(r) + ".part").c_str());
+  }
   return kExitRankLost;
 }
 
@@ -305,6 +320,10 @@ int cmd_run_organism(int argc, char** argv) {
       }
       partition.rank = mpi->rank();
       write_pid_file(out_dir, mpi->rank());
+      std::snprintf(g_terminated_path, sizeof g_terminated_path, "%s/terminated.rank%d.part",
+                    out_dir.c_str(), mpi->rank());
+      std::remove(g_terminated_path);
+      signal(SIGTERM, on_sigterm);
     }
   }
   const bool distributed = partition.distributed();

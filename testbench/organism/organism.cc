@@ -786,6 +786,18 @@ void Organism::flush_outputs(bool all) {
   if (pcap_part_) std::fflush(pcap_part_);
   trace_.release(all ? sc_core::sc_max_time() : trace_watermark());
   trace_.flush();
+  if (partition_.distributed() && config_.outputs.usage) {
+    // The profile as it grows, so that a lost rank's neighbours keep theirs.
+    for (Module& m : modules_) {
+      if (!m.local || m.profiler->samples().size() == m.usage_written) continue;
+      const std::string path = part("usage-m" + std::to_string(m.config->id));
+      if (std::FILE* f = std::fopen(path.c_str(), m.usage_written ? "a" : "w")) {
+        m.profiler->write_csv(f, std::to_string(m.config->id), m.usage_written);
+        std::fclose(f);
+        m.usage_written = m.profiler->samples().size();
+      }
+    }
+  }
   if (partition_.distributed()) {
     // How far this rank's parts are complete: a merge after a rank died
     // takes every part up to the smallest of these.
@@ -964,7 +976,10 @@ int Organism::write_summary(const Pieces& p, double wall, const std::string& how
     if (it->second->fault && status == 0) status = it->second->exit_status;
   }
   for (const auto& d : p.directions) captured += d.captured;
+  // A merge after a lost rank: what the capture holds, not the missing counts.
+  if (pcap_frames_written_ >= 0) captured = uint64_t(pcap_frames_written_);
   if (status == 0 && how == "interrupted") status = 130;
+  if (how.rfind("lost ", 0) == 0) status = 3;  // the launcher's kExitRankLost
   const double mips = wall > 0 ? double(insns) / wall / 1e6 : 0;
 
   std::ostringstream js;
@@ -985,7 +1000,8 @@ int Organism::write_summary(const Pieces& p, double wall, const std::string& how
     if (it != by_id.end()) {
       js << it->second->json;
     } else {
-      js << "    {\"id\": " << mc.id << ", \"end\": \"lost with its rank\"}";
+      js << "    {\"id\": " << mc.id << ", \"end\": \"stopped with rank "
+         << (partition_.module_rank.count(mc.id) ? partition_.module_rank.at(mc.id) : 0) << "\"}";
     }
     js << (k + 1 < config_.modules.size() ? "," : "") << "\n";
   }
@@ -1085,13 +1101,6 @@ int Organism::finish(double wall) {
     }
     return write_summary(pieces, wall, ending_, sc_core::sc_time_stamp());
   }
-  for (const Module& m : modules_) {
-    if (!m.local || !config_.outputs.usage) continue;
-    if (std::FILE* f = std::fopen(part("usage-m" + std::to_string(m.config->id)).c_str(), "w")) {
-      m.profiler->write_csv(f, std::to_string(m.config->id));
-      std::fclose(f);
-    }
-  }
   if (std::FILE* f = std::fopen(part("summary").c_str(), "w")) {
     pieces.write(f);
     std::fclose(f);
@@ -1163,6 +1172,7 @@ int Organism::merge_parts(int ranks, double wall, const sc_time& complete_before
       consumed.push_back(part_of("pcap", r));
     }
     final_pcap.flush();
+    pcap_frames_written_ = int64_t(final_pcap.frames_written());
   }
   if (config_.outputs.usage) {
     if (std::FILE* out = std::fopen((out_dir_ + "/usage.csv").c_str(), "w")) {

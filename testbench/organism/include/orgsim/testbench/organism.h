@@ -99,6 +99,7 @@ class Organism {
     bool fault = false;  // ended by a fault: the run stops
     std::string fault_report;
     uint64_t power_cycles = 0;
+    size_t usage_written = 0;  // distributed: profile rows in the part file
   };
   std::vector<Module>& modules() { return modules_; }
   Module* module(unsigned id);
@@ -186,6 +187,7 @@ class Organism {
   std::vector<std::array<std::pair<uint64_t, uint64_t>, 2>> arrived_;
   std::map<std::string, std::pair<int, int>> port_track_;  // port name -> pid, tid
   std::string last_summary_;
+  int64_t pcap_frames_written_ = -1;  // merge_parts: what the merged capture holds
   // The organism's own process (faults at their times).
   class Processes;
   std::unique_ptr<Processes> processes_;
