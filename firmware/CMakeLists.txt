@@ -48,6 +48,14 @@ foreach(example rt_hello pll_change mdma_list pwm_capture emac_loopback camera_c
                 periph_check rt_fault spi_flash)
   orgsim_bare_app(${example}.elf apps/${example}/${example}.c)
 endforeach()
+# The vision bench's kernels on two frames captured from the OV7670 model
+# (docs/vision.md "Camera frames", tests/firmware): vision_bench.c built
+# with VB_CAMERA, on the runtime's TWI/PPI/DMA drivers.
+orgsim_bare_app(vision_camera.elf apps/vision_camera/vision_camera.c ${ORGSIM_VB_DIR}/vision_bench.c
+                ${ORGSIM_VB_DIR}/vb_scene.c)
+target_compile_definitions(vision_camera.elf PRIVATE VB_CAMERA)
+target_include_directories(vision_camera.elf PRIVATE ${ORGSIM_VB_DIR})
+target_link_libraries(vision_camera.elf PRIVATE orgsim_vision c gcc)
 # rt_hello again with SDRAM write-through in the data cache (runtime.ld's
 # __rt_dcache_policy switch).
 orgsim_bare_app(rt_hello_wt.elf apps/rt_hello/rt_hello.c)

@@ -43,3 +43,20 @@ if(EXISTS ${ORGSIM_CAMERA_TEST_IMAGE})
   orgsim_firmware_test(camera_capture --camera ${ORGSIM_CAMERA_TEST_IMAGE}
                        --camera-expect $<TARGET_FILE:camera_expect>)
 endif()
+
+# The vision bench's kernels on camera frames (firmware/apps/vision_camera,
+# docs/vision.md "Camera frames"): the default camera source (the opencv-doc
+# samples), every output digest against the host's run of the same kernels
+# (vision_bench.c built for the host) on the host's conversion of the
+# pictures the firmware captured.
+set(ORGSIM_VB_DIR ${PROJECT_SOURCE_DIR}/firmware/apps/vision_bench)
+add_executable(vision_camera_host vision_camera_host.cc ${ORGSIM_VB_DIR}/vision_bench.c
+               ${ORGSIM_VB_DIR}/vb_scene.c)
+target_compile_definitions(vision_camera_host PRIVATE VB_HOST VB_CAMERA)
+target_include_directories(vision_camera_host PRIVATE ${ORGSIM_VB_DIR})
+target_link_libraries(vision_camera_host PRIVATE orgsim_models orgsim_vision)
+add_test(NAME firmware_vision_camera
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_vision_camera.py
+          --orgsim $<TARGET_FILE:orgsim> --elf ${ORGSIM_BFIN_DIR}/firmware/vision_camera.elf
+          --host $<TARGET_FILE:vision_camera_host>)
+set_tests_properties(firmware_vision_camera PROPERTIES TIMEOUT 600)

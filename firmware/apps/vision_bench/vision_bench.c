@@ -30,7 +30,14 @@
 #include "vb_scene.h"
 
 /* ---- console, cycle counter, cache ----------------------------------- */
+#ifdef VB_HOST
+/* The host build (tests/firmware: the same kernels and digests on the
+ * host): stdout, no cycle counter, no cache. */
+#include <stdio.h>
+static void out_ch(int c) { putchar(c); }
+#else
 static void out_ch(int c) { __asm__ volatile("OUTC %0;" ::"d"(c)); }
+#endif
 static void out_str(const char *s) {
   while (*s) out_ch(*s++);
 }
@@ -56,6 +63,13 @@ static void out_hex32(uint32_t v) {
   for (int k = 28; k >= 0; k -= 4) out_ch("0123456789abcdef"[(v >> k) & 15]);
 }
 
+#ifdef VB_HOST
+static inline uint64_t vb_cycles(void) { return 0; }
+static void flush_invalidate(uintptr_t lo, uintptr_t hi) {
+  (void)lo;
+  (void)hi;
+}
+#else
 static inline uint64_t vb_cycles(void) {
   uint32_t lo, hi;
   /* reading CYCLES latches CYCLES2 */
@@ -69,10 +83,28 @@ static void flush_invalidate(uintptr_t lo, uintptr_t hi) {
   for (uintptr_t a = lo; a < hi; a += 32) __asm__ volatile("FLUSHINV [%0];" ::"a"(a) : "memory");
   __asm__ volatile("SSYNC;" ::: "memory");
 }
+#endif
 
 /* ---- memory ------------------------------------------------------------ */
+#ifdef VB_CAMERA
+/* The camera build (vb_camera.h): memory and frames from its caller. */
+#include "vb_camera.h"
+#define VB_HEAP_START vb_memory.heap_start
+#define VB_HEAP_END vb_memory.heap_end
+#define VB_L1_A_START vb_memory.l1_a_start
+#define VB_L1_A_END vb_memory.l1_a_end
+#define VB_L1_B_START vb_memory.l1_b_start
+#define VB_L1_B_END vb_memory.l1_b_end
+#else
 extern uint8_t _heap_start[], _heap_end[];
 extern uint8_t _l1_a_start[], _l1_a_end[], _l1_b_start[], _l1_b_end[];
+#define VB_HEAP_START ((uintptr_t)_heap_start)
+#define VB_HEAP_END ((uintptr_t)_heap_end)
+#define VB_L1_A_START ((uintptr_t)_l1_a_start)
+#define VB_L1_A_END ((uintptr_t)_l1_a_end)
+#define VB_L1_B_START ((uintptr_t)_l1_b_start)
+#define VB_L1_B_END ((uintptr_t)_l1_b_end)
+#endif
 
 typedef struct {
   uintptr_t cur, end;
@@ -520,6 +552,21 @@ static int make_frames(frames *f, int32_t w, int32_t h, int need_flow) {
   }
   if (!f->rgb0 || !f->uyvy0 || !f->grey0 || !f->mask || !f->remap || (need_flow && (!f->uyvy1 || !f->grey1)))
     return 0;
+#ifdef VB_CAMERA
+  /* Frame 0 (and frame 1 for the flow kernels) from the camera, the
+   * others derived from it as the robot would: RGB888 by the BT.601
+   * conversion, grey as its luma. */
+  if (vb_camera_frames(w, h, f->uyvy0, need_flow ? f->uyvy1 : NULL)) return 0;
+  {
+    const osv_u8 cam = osv_u8_view(f->uyvy0, w, h, 2 * w), rgb = osv_u8_view(f->rgb0, w, h, 3 * w);
+    if (osv_uyvy_to_rgb(&cam, &rgb) != OSV_OK) return 0;
+  }
+  vb_uyvy_luma(f->uyvy0, w, h, f->grey0);
+  if (need_flow) vb_uyvy_luma(f->uyvy1, w, h, f->grey1);
+  for (size_t i = 0; i < n; ++i) f->mask[i] = (uint8_t)(f->grey0[i] > 200 ? 255 : 0);
+  vb_remap_barrel(w, h, 5, f->remap);
+  return 1;
+#endif
   vb_scene_rgb(w, h, 0, f->rgb0);
   vb_rgb_to_uyvy(f->rgb0, w, h, f->uyvy0);
   vb_uyvy_luma(f->uyvy0, w, h, f->grey0);
@@ -688,10 +735,14 @@ int vb_main(const char *cl) {
       return fail("bad size (width a multiple of 4, 16..4096)", sizes);
     sp = *q ? q + 1 : q;
 
-    heap.cur = align32((uintptr_t)_heap_start);
-    heap.end = (uintptr_t)_heap_end;
+    heap.cur = align32(VB_HEAP_START);
+    heap.end = VB_HEAP_END;
     frames f;
+#ifdef VB_CAMERA
+    if (!make_frames(&f, w, h, need_flow)) return fail("no camera frames of this size, or no room", NULL);
+#else
     if (!make_frames(&f, w, h, need_flow)) return fail("frames do not fit in SDRAM", NULL);
+#endif
     const uintptr_t base = align32(heap.cur);
 
     for (int k = 0; k < NKERNELS; ++k) {
@@ -707,10 +758,10 @@ int vb_main(const char *cl) {
         b.l1 = pl;
         b.ext.cur = b.ext_base = base;
         b.ext.end = heap.end;
-        b.l1a.cur = (uintptr_t)_l1_a_start;
-        b.l1a.end = (uintptr_t)_l1_a_end;
-        b.l1b.cur = (uintptr_t)_l1_b_start;
-        b.l1b.end = (uintptr_t)_l1_b_end;
+        b.l1a.cur = VB_L1_A_START;
+        b.l1a.end = VB_L1_A_END;
+        b.l1b.cur = VB_L1_B_START;
+        b.l1b.end = VB_L1_B_END;
         b.hash = 2166136261u;
         b.hs_iterations = hs_iterations;
         out_of_memory = 0;
