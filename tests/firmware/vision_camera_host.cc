@@ -58,8 +58,8 @@ int sc_main(int argc, char** argv) {
         std::fprintf(stderr, "vision_camera_host: %s has no frame %s\n", argv[1], argv[2 + k]);
         return 1;
       }
-      g_frames[k] = rgb_to_yuv422(scale_image(picture, kWidth, kHeight), YuvOrder::UYVY,
-                                  YuvRange::Full);
+      g_frames[k] =
+          rgb_to_yuv422(scale_image(picture, kWidth, kHeight), YuvOrder::UYVY, YuvRange::Full);
       std::printf("vbc frame %d crc32 %08x\n", k, crc32(g_frames[k]));
     }
   } catch (const std::exception& e) {
