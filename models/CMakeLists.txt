@@ -45,7 +45,17 @@ add_library(orgsim_models STATIC
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)
-# Camera frame sources: image files and videos read with OpenCV.
+# Camera frame sources: image files and videos read with OpenCV, in a
+# library of their own that camera/frame_source.cc loads with dlopen when a
+# source is first opened (camera/opencv_backend.h): programs that show the
+# camera no picture do not load OpenCV at start-up (docs/performance.md).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-target_include_directories(orgsim_models PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(orgsim_models PRIVATE ${OpenCV_LIBS})
+add_library(orgsim_camera_opencv MODULE camera/opencv_backend.cc)
+target_include_directories(orgsim_camera_opencv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(orgsim_camera_opencv PRIVATE orgsim_systemc ${OpenCV_LIBS})
+set_target_properties(orgsim_camera_opencv PROPERTIES CXX_VISIBILITY_PRESET hidden)
+add_dependencies(orgsim_models orgsim_camera_opencv)
+set_source_files_properties(camera/frame_source.cc PROPERTIES COMPILE_DEFINITIONS
+  "ORGSIM_CAMERA_BACKEND_PATH=\"$<TARGET_FILE:orgsim_camera_opencv>\"")
+target_link_libraries(orgsim_models PUBLIC ${CMAKE_DL_LIBS})

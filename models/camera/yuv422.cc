@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "camera/opencv_backend.h"
 
 namespace orgsim::models {
 
@@ -19,16 +20,7 @@ const char* yuv_order_name(YuvOrder order) {
 
 Image scale_image(const Image& src, uint32_t width, uint32_t height) {
   if (src.width == width && src.height == height) return src;
-  Image out;
-  out.width = width;
-  out.height = height;
-  out.id = src.id;
-  out.rgb.assign(size_t(width) * height * 3, 0);
-  if (src.width == 0 || src.height == 0 || width == 0 || height == 0) return out;
-  const cv::Mat in(int(src.height), int(src.width), CV_8UC3, const_cast<uint8_t*>(src.rgb.data()));
-  cv::Mat dst(int(height), int(width), CV_8UC3, out.rgb.data());
-  cv::resize(in, dst, dst.size(), 0, 0, cv::INTER_AREA);
-  return out;
+  return camera_backend().scale(src, width, height);
 }
 
 std::vector<uint8_t> rgb_to_yuv422(const Image& img, YuvOrder order, YuvRange range) {

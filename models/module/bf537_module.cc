@@ -179,13 +179,18 @@ void Bf537Module::wire_camera() {
   ppi.set_dma(&ppi_dma_);
   if (camera_sensor_.get() == "none") return;
   std::unique_ptr<FrameSource> source;
-  try {
-    source = open_frame_source(camera_source_.get());
-  } catch (const std::exception& e) {
-    if (camera_source_.get() != default_camera_source()) {
+  if (camera_source_.get() == default_camera_source()) {
+    // Opened at the first frame the sensor outputs: a run that never
+    // starts the camera does not load OpenCV (camera/opencv_backend.h).
+    source = open_frame_source_when_needed(camera_source_.get(), [this](const std::string& e) {
+      log_warning(this, e + ": the camera shows black");
+    });
+  } else {
+    try {
+      source = open_frame_source(camera_source_.get());
+    } catch (const std::exception& e) {
       throw std::runtime_error(camera_source_.key() + ": " + e.what());
     }
-    log_warning(this, std::string(e.what()) + ": the camera shows black");
   }
   try {
     camera = make_sensor(camera_sensor_.get(), "camera", std::move(source));
@@ -206,8 +211,8 @@ Bf537Module::~Bf537Module() = default;
 // inputs 17/18 (the DMA channels use sources 8 and up there); the UARTs'
 // line status goes to the peripheral error input 2.
 void Bf537Module::wire_system_peripherals() {
-  for (Peripheral* p : std::initializer_list<Peripheral*>{
-           &uart0, &uart1, &timers, &gpio_f, &gpio_g, &gpio_h, &port_control, &rtc, &wdog}) {
+  for (Peripheral* p : std::initializer_list<Peripheral*>{&uart0, &uart1, &timers, &gpio_f, &gpio_g,
+                                                          &gpio_h, &port_control, &rtc, &wdog}) {
     bus.map(p->socket, p->base(), p->size(), p->name());
   }
   constexpr unsigned kUart0StatusSource = 5, kUart1StatusSource = 6;
@@ -230,8 +235,9 @@ void Bf537Module::wire_system_peripherals() {
   wdog.on_reset = [this] {
     // A core reset would restart the boot ROM, which is not modelled: the
     // run ends here, with the reason in the log.
-    log(LogLevel::Error, this, "watchdog reset at PC " + hex32(core.cpu().pc()) +
-                                   ": the run ends (reset through the boot ROM is not modelled)");
+    log(LogLevel::Error, this,
+        "watchdog reset at PC " + hex32(core.cpu().pc()) +
+            ": the run ends (reset through the boot ROM is not modelled)");
     core.finish(isa::StopReason::HostRequest, kWatchdogResetExit);
   };
   // The flash page GPIO: high selects the upper 2 MB half of the 4 MB flash

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <systemc>
@@ -43,5 +44,12 @@ std::string default_camera_source();
 // .mpg: frame n is video frame n, the video restarting at its end). Checks
 // that every file can be read; throws std::runtime_error naming the file.
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec);
+
+// `spec` opened when the first picture is asked for, not now: the camera
+// backend (OpenCV) is loaded only by a run whose sensor delivers a frame.
+// When it cannot be opened then, on_error gets the message once and every
+// frame is black.
+std::unique_ptr<FrameSource> open_frame_source_when_needed(
+    const std::string& spec, std::function<void(const std::string&)> on_error);
 
 }  // namespace orgsim::models
