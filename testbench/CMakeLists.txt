@@ -1,5 +1,6 @@
 # The organism top level, scenarios and the `orgsim` command-line tool.
-add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc cli/run_module.cc cli/ldr.cc)
+add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc cli/run_module.cc cli/ldr.cc
+               cli/platform_run.cc)
 target_link_libraries(orgsim PRIVATE orgsim_models)
 target_compile_definitions(orgsim PRIVATE
   ORGSIM_VERSION="${PROJECT_VERSION}"

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace orgsim::cli {
@@ -17,6 +18,31 @@ std::string orgsim_run_path();
 // it cannot be started). With `out`, the child's stdout is collected there;
 // stderr passes through either way.
 int run_child(const std::vector<std::string>& args, std::string* out = nullptr);
+// A bare-metal ELF run on one module of the platform (platform_run.cc), in
+// a forked child of this process: models::Bf537Module in the operating
+// environment, `properties` set first (e.g. module.core.caches=all,
+// module.core.timing=off), `args` as the command line in scratchpad SRAM.
+struct PlatformRunSpec {
+  std::string elf;
+  std::vector<std::string> args;
+  std::vector<std::pair<std::string, std::string>> properties;
+};
+struct PlatformChild {
+  int pid = -1;
+  int totals_fd = -1;
+  std::string out_path, err_path;
+};
+struct PlatformResult {
+  int status = 0;       // as `orgsim run` exits: the program's exit code, or a fault's
+  std::string console;  // OUTC and UART0 output
+  std::string errors;   // what the child printed on stderr
+  bool have_totals = false;
+  uint64_t cycles = 0, bundles = 0, instructions = 0;  // the core's totals at the end
+};
+bool platform_start(const PlatformRunSpec& spec, PlatformChild* child);
+// Waits for the child; returns its exit status (also in result->status).
+int platform_wait(PlatformChild* child, PlatformResult* result);
+
 // 1234567 -> "1,234,567".
 std::string with_commas(uint64_t v);
 

@@ -37,7 +37,8 @@ constexpr const char* kTraceUsage =
     "\n"
     "record runs firmware/surf_ladder/surf_ladder_stepN.elf (--step) or\n"
     "firmware/vision_bench.elf (--bench vision; lists as for `orgsim bench\n"
-    "vision`, default: all kernels, 160x120, sdram,l1) on orgsim-run\n"
+    "vision`, default: all kernels, 160x120, sdram,l1): the ladder on one\n"
+    "platform module (in-process), the benchmark on orgsim-run\n"
     "(--environment operating --caches all) twice, side by side: with the cycle\n"
     "model (cycles per stage, the run's totals) and without it (CYCLES then\n"
     "counts one per bundle: bundles per stage). Writes the trace to FILE\n"
@@ -72,6 +73,10 @@ constexpr const char* kVisionBenchProgram = "firmware/vision_bench.elf";
 constexpr const char* kVisionBenchArgs[] = {"kernels", "sizes", "placements", "hs_iterations"};
 
 constexpr const char* kTraceSimulator = "orgsim-run --environment operating --caches all";
+// The SURF ladder's runs (platform_run.cc): what `orgsim run` would do with
+// these options; 500 MHz from the loader's boot preset.
+constexpr const char* kTracePlatform =
+    "orgsim run --firmware --environment operating --set module.core.caches=all (in-process)";
 
 struct TraceStage {
   std::string key;  // "train", "frame0.detect", "frame0.total", "run"
@@ -361,17 +366,61 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
       counted.push_back(std::string(key) + "=" + *v);
     }
   }
-  TraceChild a, b;
-  if (!trace_spawn(timed, &a) || !trace_spawn(counted, &b)) {
-    t->error = "cannot start orgsim-run";
-    return false;
-  }
   std::string out_a, err_a, out_b, err_b;
-  const int status_a = trace_wait(&a, &out_a, &err_a), status_b = trace_wait(&b, &out_b, &err_b);
-  if (status_a != 0 || status_b != 0) {
-    t->error = "orgsim-run exited with status " + std::to_string(status_a ? status_a : status_b) +
-               ":\n" + (status_a ? err_a : err_b);
-    return false;
+  TraceStage run{"run"};
+  if (vision) {
+    TraceChild a, b;
+    if (!trace_spawn(timed, &a) || !trace_spawn(counted, &b)) {
+      t->error = "cannot start orgsim-run";
+      return false;
+    }
+    const int status_a = trace_wait(&a, &out_a, &err_a), status_b = trace_wait(&b, &out_b, &err_b);
+    if (status_a != 0 || status_b != 0) {
+      t->error = "orgsim-run exited with status " + std::to_string(status_a ? status_a : status_b) +
+                 ":\n" + (status_a ? err_a : err_b);
+      return false;
+    }
+    for (const auto& [name, value] : {std::pair<const char*, uint64_t*>{"cycles", &run.cycles},
+                                      {"bundles", &run.bundles},
+                                      {"instructions", &run.insns}}) {
+      if (!trace_stats_value(err_a, name, value)) {
+        t->error = std::string("orgsim-run --stats printed no '") + name + "' line";
+        return false;
+      }
+    }
+  } else {
+    // The SURF ladder on one platform module (its data-flow steps use the
+    // DMA controller), in-process in two forked children.
+    PlatformRunSpec spec{elf, {}, {{"module.core.caches", "all"}, {"module.core.timing", "on"}}};
+    PlatformChild a, b;
+    if (!platform_start(spec, &a)) {
+      t->error = "cannot start the platform run";
+      return false;
+    }
+    spec.properties[1].second = "off";
+    if (!platform_start(spec, &b)) {
+      PlatformResult ignored;
+      platform_wait(&a, &ignored);
+      t->error = "cannot start the platform run";
+      return false;
+    }
+    PlatformResult ra, rb;
+    const int status_a = platform_wait(&a, &ra), status_b = platform_wait(&b, &rb);
+    if (status_a != 0 || status_b != 0) {
+      t->error = "the platform run exited with status " +
+                 std::to_string(status_a ? status_a : status_b) + ":\n" +
+                 (status_a ? ra.errors : rb.errors);
+      return false;
+    }
+    if (!ra.have_totals) {
+      t->error = "the platform run reported no totals";
+      return false;
+    }
+    out_a = ra.console;
+    out_b = rb.console;
+    run.cycles = ra.cycles;
+    run.bundles = ra.bundles;
+    run.insns = ra.instructions;
   }
   Trace off;
   if (vision) {
@@ -396,21 +445,14 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
     }
     t->stages[k].bundles = off.stages[k].cycles;
   }
-  TraceStage run{"run"};
-  for (const auto& [name, value] : {std::pair<const char*, uint64_t*>{"cycles", &run.cycles},
-                                    {"bundles", &run.bundles},
-                                    {"instructions", &run.insns}}) {
-    if (!trace_stats_value(err_a, name, value)) {
-      t->error = std::string("orgsim-run --stats printed no '") + name + "' line";
-      return false;
-    }
-  }
   t->stages.push_back(run);
   std::vector<std::pair<std::string, std::string>> settings{
       {"program", program},
       {"program_fnv1a", hex},
       {"program_bytes", std::to_string(load_bytes)},
-      {"simulator", std::string(kTraceSimulator) + " --cpu-mhz 500 --stats, --timing on and off"},
+      {"simulator",
+       vision ? std::string(kTraceSimulator) + " --cpu-mhz 500 --stats, --timing on and off"
+              : std::string(kTracePlatform) + ", --timing on and off"},
       {"cpu_mhz", "500"}};
   if (vision) {
     settings.emplace_back("bench", "vision");
@@ -433,7 +475,7 @@ std::string trace_text(const Trace& t) {
           : "# orgsim trace: SURF recogniser on the simulated BF537, per frame and stage\n"
             "# (format: traces/README.md). stage KEY cycles N bundles N ms T: the stage's\n"
             "# CYCLES count with the cycle model, its count without it (one per bundle),\n"
-            "# and cycles as ms at cpu_mhz. run: orgsim-run --stats totals of the run.\n";
+            "# and cycles as ms at cpu_mhz. run: the platform core's totals of the run.\n";
   s += "orgsim-trace 1\n";
   for (const auto& kv : t.settings) s += "setting " + kv.first + " " + kv.second + "\n";
   const std::string* mhz_text = trace_find(t.settings, "cpu_mhz");

@@ -1,7 +1,8 @@
 # Trace baselines (traces/README.md): for every committed traces/surf_stepN.trace
 # (the SURF ladder; tests named stepN) and traces/vision_bench.trace (the
 # vision benchmark; tests named vision_bench),
-#   trace_check_X          `orgsim trace check` reruns the program on orgsim-run
+#   trace_check_X          `orgsim trace check` reruns the program (the ladder
+#                          on the platform, the benchmark on orgsim-run)
 #                          and compares with the baseline (fails on a stage
 #                          slower beyond the tolerance, a stage missing or new,
 #                          a changed output or setting, an expectation not
@@ -25,9 +26,16 @@ foreach(baseline ${ORGSIM_TRACE_BASELINES})
   add_test(NAME trace_perturbed_${n}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_perturbed.sh $<TARGET_FILE:orgsim> ${baseline} ${saved}
             ${CMAKE_CURRENT_BINARY_DIR}/perturbed_${n})
-  # the float step runs ~2 minutes of host time, twice side by side
+  # the float step runs ~2.3 minutes of host time, twice side by side
   set_tests_properties(trace_check_${n} PROPERTIES TIMEOUT 1200 FIXTURES_SETUP trace_${n})
   set_tests_properties(trace_rerecord_${n} trace_perturbed_${n} PROPERTIES FIXTURES_REQUIRED trace_${n})
+endforeach()
+# Over 2 minutes of host time each on the platform (the float steps at
+# 320 x 240); CI runs them, `ctest -LE slow` leaves them out.
+foreach(n step1 step2)
+  if(TEST trace_check_${n})
+    set_tests_properties(trace_check_${n} PROPERTIES LABELS slow)
+  endif()
 endforeach()
 
 # A statistic orgsim-run does not print is an error of `trace record`, not a

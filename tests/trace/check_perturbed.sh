@@ -51,7 +51,7 @@ expect_against() {  # expect_against STATUS PATTERN FILE AGAINST [options...]
 # scale STAGE FACTOR OUT: the stage's cycles times FACTOR (integer arithmetic)
 scale() {
   awk -v stage="$1" -v f="$2" '
-    $1 == "stage" && $2 == stage && $3 == "cycles" { $4 = int($4 * f) }
+    $1 == "stage" && $2 == stage && $3 == "cycles" { $4 = sprintf("%.0f", int($4 * f)) }
     { print }' "$baseline" > "$3"
 }
 
@@ -83,7 +83,7 @@ else
   expect 1 "output changed: $stage" "$work/digest.trace"
 fi
 
-awk '$1 == "run" { for (i = 2; i < NF; ++i) if ($i == "insns") $(i + 1) = int($(i + 1) / 2) }
+awk '$1 == "run" { for (i = 2; i < NF; ++i) if ($i == "insns") $(i + 1) = sprintf("%.0f", int($(i + 1) / 2)) }
      { print }' "$baseline" > "$work/insns.trace"
 expect 1 "^run instructions .* SLOWER" "$work/insns.trace"
 

@@ -1,14 +1,16 @@
 # The SURF optimisation ladder (docs/vision.md "SURF on the simulated BF537:
 # the ladder", traces/README.md): one bare-metal ELF per step, the same
-# recogniser (surf_ladder.c) built with the step's configuration, run under
-# `orgsim-run --environment operating --caches all` by `orgsim trace`.
+# recogniser (surf_ladder.c) built with the step's configuration, run on the
+# platform (one Bf537Module, operating environment, caches on) by
+# `orgsim trace`. Steps 1-5 on 320 x 240 frames.
 #
 #   1  float reference (soft float), no optimisation
 #   2  -ffast-math + the fast floating-point library (firmware/lib/fastfp),
 #      built when the target orgsim_fastfp exists
 #   3  hot paths in fixed point (osv_surf_fixed_*)
 #   4  3 + data-flow optimisation (hot buffers in L1 data SRAM, stack in
-#      the scratchpad)
+#      the scratchpad, image rows by memory DMA into L1: the runtime's DMA
+#      driver, so steps 4-6 link orgsim_runtime and need the platform)
 #   5  4 + half resolution
 #   6  5 + Harris windows and resolution switching (surf_pre.h) on
 #      640 x 480 frames (mkframes.py --vga)
@@ -30,6 +32,7 @@ add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sl_frames.c
   COMMAND ${Python3_EXECUTABLE} ${SL_DIR}/mkframes.py ${ORGSIM_OPENCV_DATA} ${CMAKE_CURRENT_BINARY_DIR}/sl_frames.c
   DEPENDS ${SL_DIR}/mkframes.py ${ORGSIM_OPENCV_DATA}/box.png ${ORGSIM_OPENCV_DATA}/box_in_scene.png
+          ${ORGSIM_OPENCV_DATA}/basketball1.png
   COMMENT "surf_ladder: frames from the opencv-doc images"
   VERBATIM)
 # The frames once, shared by every step.
@@ -81,6 +84,7 @@ endfunction()
 surf_ladder_step(1)
 cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL surf_ladder_step2)
 surf_ladder_step(3)
-surf_ladder_step(4 LINK -Wl,--defsym=__sl_stack_in_scratch=1)
-surf_ladder_step(5 LINK -Wl,--defsym=__sl_stack_in_scratch=1)
-surf_ladder_step(6 FRAMES surf_ladder_frames_vga LINK -Wl,--defsym=__sl_stack_in_scratch=1)
+surf_ladder_step(4 LIBS orgsim_runtime LINK -Wl,--defsym=__sl_stack_in_scratch=1)
+surf_ladder_step(5 LIBS orgsim_runtime LINK -Wl,--defsym=__sl_stack_in_scratch=1)
+surf_ladder_step(6 FRAMES surf_ladder_frames_vga LIBS orgsim_runtime
+                 LINK -Wl,--defsym=__sl_stack_in_scratch=1)

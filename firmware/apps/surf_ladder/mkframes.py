@@ -5,18 +5,20 @@ them as C arrays.
 
   mkframes.py DATA_DIR OUT.c [--vga]
 
-The object model is box.png (324 x 223, whole). The frames are two
-256 x 192 windows of box_in_scene.png (512 x 384): one around the box
-(x 60, y 120), one without it (top right corner, x 256, y 0). Both PNGs
-are 8-bit grey; RGB(A) PNGs would be converted with the library's integer
+The object model is box.png (324 x 223, whole). The frames have the
+thesis' size, 320 x 240 (6.2): a window of box_in_scene.png (512 x 384)
+around the box (x 40, y 100), and one without it, the middle of
+basketball1.png (640 x 480; x 320, y 120, a patterned shirt: every 320 x 240 window of
+box_in_scene.png holds part of the box). The PNGs are 8-bit grey; RGB(A) PNGs would be converted with the library's integer
 weights (thesis 4.2: 0.30 R + 0.59 G + 0.11 B). Pure Python (zlib): no
 imaging package needed.
 
 --vga (ladder step 6, Harris windows + resolution switching): 640 x 480
 frames instead, built like tests/vision/test_surf_pre.cc's: a canvas with a
 chequerboard "wall" in the top 110 rows (discarded by the pre-processing)
-and a floor ramp with uniform +-6 grey-level noise below, with the same
-256 x 192 crops pasted in:
+and a floor ramp with uniform +-6 grey-level noise below, with 256 x 192
+crops of box_in_scene.png pasted in (the box at x 60, y 120; the top right
+corner, without it, at x 256, y 0):
   0  the box crop far in the middle (at x 192, y 180)
   1  the box crop far on the left (at 0, 180) and a textured distractor
      (80 x 60 random 8 x 8 cells of grey 30..220, centre 340, 270) in the
@@ -32,8 +34,8 @@ import zlib
 MODEL = ("box.png", None)
 FRAMES = [
     # name, file, crop (x, y, w, h), object expected in the frame (1 box, 0 none)
-    ("box_in_scene_box", "box_in_scene.png", (60, 120, 256, 192), 1),
-    ("box_in_scene_empty", "box_in_scene.png", (256, 0, 256, 192), 0),
+    ("box_in_scene_box", "box_in_scene.png", (40, 100, 320, 240), 1),
+    ("basketball_empty", "basketball1.png", (320, 120, 320, 240), 0),
 ]
 
 

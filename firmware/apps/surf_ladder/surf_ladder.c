@@ -71,6 +71,14 @@
 #ifndef SL_DATAFLOW
 #define SL_DATAFLOW (SL_STEP >= 4)
 #endif
+/* memory DMA of the image rows into L1 (the data-flow steps): the rows the
+ * downscale and integral stages read come from SDRAM by MDMA stream 0 into
+ * two L1 row buffers, the next chunk streaming in while the core works on
+ * the last (the thesis' double buffering). Needs the platform's DMA
+ * controller: these steps run on `orgsim run --firmware` (orgsim trace). */
+#ifndef SL_DMA
+#define SL_DMA SL_DATAFLOW
+#endif
 /* frame scaled down by 2 before SURF (step 5 ...) */
 #ifndef SL_HALF
 #define SL_HALF (SL_STEP >= 5)
@@ -209,6 +217,132 @@ static void *place(size_t n, void *sdram_buffer) {
   return sdram_buffer;
 }
 
+/* ---- image rows by memory DMA (SL_DMA) ----------------------------------- */
+#if SL_DMA
+#include <orgsim/bf537.h>
+#include <orgsim/rt/cache.h>
+#include <orgsim/rt/dma.h>
+
+/* One chunk: as many whole rows as fit (8 of a 320-pixel row, 4 of a
+ * 640-pixel one); two buffers. */
+#define SL_CHUNK_BYTES 2560
+static uint8_t *row_buf[2]; /* L1 data SRAM, reserved once in setup() */
+
+typedef struct {
+  const uint8_t *next;         /* first row of the next chunk to fetch */
+  int32_t width, stride, rows; /* the view */
+  int32_t chunk_rows, fetched; /* rows per chunk, rows fetched or in flight */
+  int32_t in_buf[2];           /* rows each buffer holds or receives */
+  int cur;                     /* the buffer the transfer in flight fills */
+} sl_rows;
+
+/* Starts the transfer of the next chunk into row_buf[s->cur]: 2D on both
+ * channels of MDMA stream 0, the widest word size the view's alignment
+ * allows (32-bit for whole frames), the source's Y_MODIFY skipping to the
+ * next row, the destination contiguous. */
+static void rows_fetch(sl_rows *s) {
+  const int32_t n = s->rows - s->fetched < s->chunk_rows ? s->rows - s->fetched : s->chunk_rows;
+  const uintptr_t align = (uintptr_t)s->next | (uintptr_t)s->stride | (uintptr_t)s->width;
+  const int32_t ws = (align & 3) == 0 ? 4 : (align & 1) == 0 ? 2 : 1;
+  const uint16_t wd = ws == 4 ? WDSIZE_32 : ws == 2 ? WDSIZE_16 : WDSIZE_8;
+  const uint16_t x = (uint16_t)(s->width / ws);
+  dma_clear_irq(DMA_CH_MDMA_D0, DMA_DONE | DMA_ERR);
+  dma_clear_irq(DMA_CH_MDMA_S0, DMA_DONE | DMA_ERR);
+  dma_start(DMA_CH_MDMA_D0, row_buf[s->cur], (uint16_t)(WNR | wd | DMA2D | DI_EN), x, (int16_t)ws,
+            (uint16_t)n, (int16_t)ws);
+  dma_start(DMA_CH_MDMA_S0, s->next, (uint16_t)(wd | DMA2D), x, (int16_t)ws, (uint16_t)n,
+            (int16_t)(s->stride - s->width + ws));
+  s->in_buf[s->cur] = n;
+  s->next += (ptrdiff_t)n * s->stride;
+  s->fetched += n;
+}
+
+/* Streams the rows of `v` in chunks of a multiple of `multiple` rows. The
+ * view's lines are written back from the data cache first (the DMA reads
+ * SDRAM, not the cache). */
+static void rows_start(sl_rows *s, const osv_u8 *v, int32_t multiple) {
+  if (v->stride == v->width) {
+    rt_dcache_flush(v->data, (size_t)v->width * (size_t)v->height);
+  } else {
+    for (int32_t y = 0; y < v->height; ++y) rt_dcache_flush(osv_u8_row(*v, y), (size_t)v->width);
+  }
+  s->next = v->data;
+  s->width = v->width;
+  s->stride = v->stride;
+  s->rows = v->height;
+  s->chunk_rows = SL_CHUNK_BYTES / v->width / multiple * multiple;
+  s->fetched = 0;
+  s->cur = 0;
+  rows_fetch(s);
+}
+
+/* Waits for the chunk in flight, starts the next one into the other
+ * buffer, and returns the one that arrived with its row count in *n (NULL
+ * on a DMA error). */
+static const uint8_t *rows_next(sl_rows *s, int32_t *n) {
+  if (mdma_wait(0)) return NULL;
+  const uint8_t *ready = row_buf[s->cur];
+  *n = s->in_buf[s->cur];
+  s->cur ^= 1;
+  if (s->fetched < s->rows) rows_fetch(s);
+  return ready;
+}
+#endif
+
+/* The integral image (osv_surf_integral's arithmetic), with SL_DMA from
+ * rows streamed into L1. */
+static int sl_integral(const osv_u8 *src, const osv_u32 *ii) {
+#if SL_DMA
+  const int32_t w = src->width, h = src->height;
+  if (w > SL_CHUNK_BYTES || ii->width != w + 1 || ii->height != h + 1) return OSV_ERR_SIZE;
+  sl_rows s;
+  rows_start(&s, src, 1);
+  memset(ii->data, 0, (size_t)ii->width * sizeof(uint32_t));
+  for (int32_t y = 0; y < h;) {
+    int32_t n = 0;
+    const uint8_t *chunk = rows_next(&s, &n);
+    if (!chunk) return OSV_ERR_ARG;
+    for (int32_t k = 0; k < n; ++k, ++y) {
+      const uint8_t *row = chunk + (ptrdiff_t)k * w;
+      const uint32_t *up = ii->data + (ptrdiff_t)y * ii->stride;
+      uint32_t *d = ii->data + (ptrdiff_t)(y + 1) * ii->stride;
+      uint32_t sum = 0;
+      d[0] = 0;
+      for (int32_t x = 0; x < w; ++x) {
+        sum += row[x];
+        d[x + 1] = up[x + 1] + sum;
+      }
+    }
+  }
+  return OSV_OK;
+#else
+  return osv_surf_integral(src, ii);
+#endif
+}
+
+/* 2x2 mean downscale (osv_downscale2_grey), with SL_DMA from pairs of
+ * rows streamed into L1. */
+static int sl_downscale(const osv_u8 *src, const osv_u8 *dst) {
+#if SL_DMA
+  if (src->width > SL_CHUNK_BYTES / 2 || (src->height & 1)) return OSV_ERR_SIZE;
+  sl_rows s;
+  rows_start(&s, src, 2);
+  for (int32_t y = 0; y < dst->height;) {
+    int32_t n = 0;
+    const uint8_t *chunk = rows_next(&s, &n);
+    if (!chunk) return OSV_ERR_ARG;
+    const osv_u8 rows = osv_u8_view((uint8_t *)chunk, src->width, n, src->width);
+    const osv_u8 half = osv_u8_window(*dst, 0, y, dst->width, n / 2, 1);
+    const int rc = osv_downscale2_grey(&rows, &half);
+    if (rc != OSV_OK) return rc;
+    y += n / 2;
+  }
+  return OSV_OK;
+#else
+  return osv_downscale2_grey(src, dst);
+#endif
+}
+
 /* ---- the recogniser ----------------------------------------------------- */
 #if SL_FLOAT
 typedef float desc_t;
@@ -287,7 +421,7 @@ static int recognise(const sl_image *img, frame_result *r) {
 #if SL_HALF
   stage_begin();
   osv_u8 half = osv_u8_view(wk.half, w / 2, h / 2, w / 2);
-  if (osv_downscale2_grey(&src, &half) != OSV_OK) return 1;
+  if (sl_downscale(&src, &half) != OSV_OK) return 1;
   src = half;
   w /= 2;
   h /= 2;
@@ -296,7 +430,7 @@ static int recognise(const sl_image *img, frame_result *r) {
 
   stage_begin();
   osv_u32 ii = osv_u32_view(wk.ii, w + 1, h + 1, w + 1);
-  if (osv_surf_integral(&src, &ii) != OSV_OK) return 1;
+  if (sl_integral(&src, &ii) != OSV_OK) return 1;
   stage_end(r, ST_INTEGRAL);
 
   int32_t n = 0;
@@ -442,7 +576,7 @@ static int recognise_window(const osv_u8 *src, window_result *r) {
 
   stage_begin();
   osv_u32 ii = osv_u32_view(wk.ii, w + 1, h + 1, w + 1);
-  if (osv_surf_integral(src, &ii) != OSV_OK) return 1;
+  if (sl_integral(src, &ii) != OSV_OK) return 1;
   wstage_end(r, ST_INTEGRAL);
 
   int32_t n = 0;
@@ -521,7 +655,7 @@ static int recognise_vga(const sl_image *img, vga_result *r) {
 
   osv_u8 full = osv_u8_view(wk.capture, w, h, w);
   osv_u8 half = osv_u8_view(wk.half, w / 2, h / 2, w / 2);
-  if (osv_downscale2_grey(&full, &half) != OSV_OK) return 1;
+  if (sl_downscale(&full, &half) != OSV_OK) return 1;
   const uint64_t t1 = sl_cycles();
   r->downscale = t1 - t0;
 
@@ -675,6 +809,12 @@ static int setup(void) {
   l1a.end = (uintptr_t)_l1_a_end;
   l1b.base = l1b.cur = (uintptr_t)_l1_b_start;
   l1b.end = (uintptr_t)_l1_b_end;
+#if SL_DMA
+  /* the row buffers below what place() hands out per frame */
+  row_buf[0] = (uint8_t *)take(&l1b, SL_CHUNK_BYTES);
+  row_buf[1] = (uint8_t *)take(&l1b, SL_CHUNK_BYTES);
+  l1b.base = l1b.cur;
+#endif
 
   osv_surf_default_params(&params);
   params.threshold = SL_THRESHOLD;
@@ -736,6 +876,7 @@ int sl_main(void) {
   setting_int("step", SL_STEP);
   setting("arithmetic", SL_FLOAT ? "float" : "fixed");
   setting("dataflow", SL_DATAFLOW ? "on" : "off");
+  setting("row_dma", SL_DMA ? "mdma0 double-buffered rows into L1" : "off");
 #if SL_WINDOWS
   setting("resolution", "switched");
 #else
