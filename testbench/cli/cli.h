@@ -43,6 +43,11 @@ bool platform_start(const PlatformRunSpec& spec, PlatformChild* child);
 // Waits for the child; returns its exit status (also in result->status).
 int platform_wait(PlatformChild* child, PlatformResult* result);
 
+// A new empty file $TMPDIR/STEM-XXXXXX (or /tmp), open as *fd.
+bool make_temp_file(const std::string& stem, std::string* path, int* fd);
+// Appends the file's bytes to *text; false when it cannot be opened.
+bool read_whole_file(const std::string& path, std::string* text);
+
 // 1234567 -> "1,234,567".
 std::string with_commas(uint64_t v);
 

@@ -85,4 +85,25 @@ std::string with_commas(uint64_t v) {
   return r;
 }
 
+bool make_temp_file(const std::string& stem, std::string* path, int* fd) {
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string base = std::string(tmp && *tmp ? tmp : "/tmp") + "/" + stem + "-XXXXXX";
+  std::vector<char> p(base.begin(), base.end());
+  p.push_back(0);
+  *fd = mkstemp(p.data());
+  if (*fd < 0) return false;
+  *path = p.data();
+  return true;
+}
+
+bool read_whole_file(const std::string& path, std::string* text) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  char buf[65536];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text->append(buf, n);
+  std::fclose(f);
+  return true;
+}
+
 }  // namespace orgsim::cli

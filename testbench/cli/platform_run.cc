@@ -28,27 +28,6 @@ struct Totals {
   uint64_t cycles, bundles, instructions;
 };
 
-bool temp_file(std::string* path, int* fd) {
-  const char* tmp = std::getenv("TMPDIR");
-  std::string base = std::string(tmp && *tmp ? tmp : "/tmp") + "/orgsim-platform-XXXXXX";
-  std::vector<char> p(base.begin(), base.end());
-  p.push_back(0);
-  *fd = mkstemp(p.data());
-  if (*fd < 0) return false;
-  *path = p.data();
-  return true;
-}
-
-bool read_file(const std::string& path, std::string* text) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text->append(buf, n);
-  std::fclose(f);
-  return true;
-}
-
 // The child: the module, the run, the exit status orgsim run would give.
 [[noreturn]] void child_main(const PlatformRunSpec& spec, int totals_fd) {
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
@@ -110,7 +89,8 @@ bool read_file(const std::string& path, std::string* text) {
 
 bool platform_start(const PlatformRunSpec& spec, PlatformChild* c) {
   int fo = -1, fe = -1, pipe_fds[2];
-  if (!temp_file(&c->out_path, &fo) || !temp_file(&c->err_path, &fe) || pipe(pipe_fds) != 0) {
+  if (!make_temp_file("orgsim-platform", &c->out_path, &fo) ||
+      !make_temp_file("orgsim-platform", &c->err_path, &fe) || pipe(pipe_fds) != 0) {
     std::perror("orgsim: platform run");
     return false;
   }
@@ -148,8 +128,8 @@ int platform_wait(PlatformChild* c, PlatformResult* r) {
   close(c->totals_fd);
   int status = 0;
   const pid_t w = waitpid(c->pid, &status, 0);
-  read_file(c->out_path, &r->console);
-  read_file(c->err_path, &r->errors);
+  read_whole_file(c->out_path, &r->console);
+  read_whole_file(c->err_path, &r->errors);
   unlink(c->out_path.c_str());
   unlink(c->err_path.c_str());
   r->have_totals = got == sizeof t;

@@ -115,18 +115,12 @@ struct TraceChild {
 };
 
 bool trace_spawn(const std::vector<std::string>& args, TraceChild* c) {
-  const char* tmp = std::getenv("TMPDIR");
-  std::string base = std::string(tmp && *tmp ? tmp : "/tmp") + "/orgsim-trace-XXXXXX";
-  std::vector<char> o(base.begin(), base.end()), e(base.begin(), base.end());
-  o.push_back(0);
-  e.push_back(0);
-  const int fo = mkstemp(o.data()), fe = fo < 0 ? -1 : mkstemp(e.data());
-  if (fo < 0 || fe < 0) {
+  int fo = -1, fe = -1;
+  if (!make_temp_file("orgsim-trace", &c->out_path, &fo) ||
+      !make_temp_file("orgsim-trace", &c->err_path, &fe)) {
     std::perror("orgsim trace: mkstemp");
     return false;
   }
-  c->out_path = o.data();
-  c->err_path = e.data();
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -151,21 +145,11 @@ bool trace_spawn(const std::vector<std::string>& args, TraceChild* c) {
   return true;
 }
 
-bool trace_read_file(const std::string& path, std::string* text) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text->append(buf, n);
-  std::fclose(f);
-  return true;
-}
-
 int trace_wait(TraceChild* c, std::string* out, std::string* err) {
   int status = 0;
   const pid_t r = c->pid > 0 ? waitpid(c->pid, &status, 0) : -1;
-  trace_read_file(c->out_path, out);
-  trace_read_file(c->err_path, err);
+  read_whole_file(c->out_path, out);
+  read_whole_file(c->err_path, err);
   unlink(c->out_path.c_str());
   unlink(c->err_path.c_str());
   if (r < 0) return 125;
@@ -337,7 +321,7 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
   const bool vision = program == kVisionBenchProgram;
   const std::string elf = bfin_dir + "/" + program;
   std::string image;
-  if (!trace_read_file(elf, &image)) {
+  if (!read_whole_file(elf, &image)) {
     t->error = elf + " not found (build the bfin target first)";
     return false;
   }
@@ -581,7 +565,7 @@ std::vector<std::string> trace_unmet(const Trace& t, const Pairs& expects) {
 
 bool trace_load(const std::string& path, Trace* t) {
   std::string text;
-  if (!trace_read_file(path, &text)) {
+  if (!read_whole_file(path, &text)) {
     t->error = "cannot read " + path;
     return false;
   }

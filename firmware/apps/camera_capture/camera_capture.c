@@ -9,39 +9,17 @@
 #include <orgsim/runtime.h>
 #include <stdio.h>
 
-#define OV7670 0x21
 #define WIDTH 320
 #define HEIGHT 240
 
 static uint16_t frame[WIDTH * HEIGHT] __attribute__((aligned(32)));
 
-static uint32_t crc32(const void *data, size_t n) {
-  const uint8_t *p = data;
-  uint32_t c = 0xFFFFFFFFu;
-  while (n--) {
-    c ^= *p++;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
-}
-
 static int sensor_setup(void) {
-  static const uint8_t regs[][2] = {
-      {0x12, 0x10}, /* COM7: QVGA, YUV */
-      {0x3A, 0x04}, /* TSLB: YUYV with COM13 UV swap off */
-      {0x3D, 0xC0}, /* COM13: gamma, UV saturation auto, no UV swap */
-      {0x40, 0xC0}, /* COM15: output range 00..FF */
-  };
-  if (sccb_write(OV7670, 0x12, 0x80)) return -1; /* COM7 reset */
-  rt_delay_us(2000);                             /* >= 1 ms after reset */
   uint8_t pid = 0, ver = 0;
-  if (sccb_read(OV7670, 0x0A, &pid) || sccb_read(OV7670, 0x0B, &ver)) return -1;
+  if (ov7670_setup_qvga_yuv(OV7670_TSLB_YUYV, &pid, &ver)) return -1;
   printf("camera: sensor PID 0x%02x VER 0x%02x\n", pid, ver);
-  for (unsigned k = 0; k < sizeof regs / sizeof regs[0]; ++k) {
-    if (sccb_write(OV7670, regs[k][0], regs[k][1])) return -1;
-  }
   uint8_t com7 = 0;
-  if (sccb_read(OV7670, 0x12, &com7)) return -1;
+  if (sccb_read(OV7670_SCCB_ADDR, 0x12, &com7)) return -1;
   printf("camera: COM7 0x%02x\n", com7);
   return 0;
 }
@@ -49,7 +27,7 @@ static int sensor_setup(void) {
 int main(void) {
   twi_init(100, 1);
   if (sensor_setup()) {
-    printf("camera: no sensor answers at 0x%02x\n", OV7670);
+    printf("camera: no sensor answers at 0x%02x\n", OV7670_SCCB_ADDR);
     return 1;
   }
   ppi_pins_enable();
@@ -65,6 +43,6 @@ int main(void) {
     orgsim_marker("capture done", (uint32_t)k);
   }
   printf("camera: frame %dx%d crc32 %08lx\n", WIDTH, HEIGHT,
-         (unsigned long)crc32(frame, sizeof frame));
+         (unsigned long)rt_crc32(frame, sizeof frame));
   return 0;
 }

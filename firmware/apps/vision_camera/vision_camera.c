@@ -24,7 +24,6 @@
 
 #include "vb_camera.h"
 
-#define OV7670 0x21
 #define WIDTH 320
 #define HEIGHT 240
 /* What vb_main may allocate from (frames, buffers of every kernel at
@@ -37,32 +36,12 @@ static void out_line(const char *s) {
   while (*s) __asm__ volatile("OUTC %0;" ::"d"((int)*s++));
 }
 
-static uint32_t crc32(const uint8_t *p, size_t n) {
-  uint32_t c = 0xFFFFFFFFu;
-  while (n--) {
-    c ^= *p++;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
-}
-
 static int sensor_setup(void) {
-  static const uint8_t regs[][2] = {
-      {0x12, 0x10}, /* COM7: QVGA, YUV */
-      {0x3A, 0x0C}, /* TSLB: bit 3 with COM13[0] clear: UYVY */
-      {0x3D, 0xC0}, /* COM13: gamma, UV saturation auto, no UV swap */
-      {0x40, 0xC0}, /* COM15: output range 00..FF */
-  };
-  if (sccb_write(OV7670, 0x12, 0x80)) return -1; /* COM7 reset */
-  rt_delay_us(2000);                             /* >= 1 ms after reset */
   uint8_t pid = 0, ver = 0;
-  if (sccb_read(OV7670, 0x0A, &pid) || sccb_read(OV7670, 0x0B, &ver)) return -1;
+  if (ov7670_setup_qvga_yuv(OV7670_TSLB_UYVY, &pid, &ver)) return -1;
   char line[64];
   snprintf(line, sizeof line, "vbc sensor PID 0x%02x VER 0x%02x\n", pid, ver);
   out_line(line);
-  for (unsigned k = 0; k < sizeof regs / sizeof regs[0]; ++k) {
-    if (sccb_write(OV7670, regs[k][0], regs[k][1])) return -1;
-  }
   return 0;
 }
 
@@ -87,7 +66,7 @@ int vb_camera_frames(int32_t w, int32_t h, uint8_t *uyvy0, uint8_t *uyvy1) {
   for (int k = 0; k < 2 && frames[k]; ++k) {
     char line[64];
     snprintf(line, sizeof line, "vbc frame %d crc32 %08lx\n", k,
-             (unsigned long)crc32(frames[k], (size_t)w * (size_t)h * 2));
+             (unsigned long)rt_crc32(frames[k], (size_t)w * (size_t)h * 2));
     out_line(line);
   }
   return 0;

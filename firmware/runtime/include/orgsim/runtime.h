@@ -24,6 +24,7 @@
 #include <orgsim/rt/gptimer.h>
 #include <orgsim/rt/irq.h>
 #include <orgsim/rt/mmio.h>
+#include <orgsim/rt/ov7670.h>
 #include <orgsim/rt/ppi.h>
 #include <orgsim/rt/rtc.h>
 #include <orgsim/rt/spi.h>
