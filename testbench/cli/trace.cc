@@ -391,9 +391,15 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
     PlatformResult ra, rb;
     const int status_a = platform_wait(&a, &ra), status_b = platform_wait(&b, &rb);
     if (status_a != 0 || status_b != 0) {
+      // The program's own report (the runtime prints faults on its
+      // console) and the platform's.
+      const PlatformResult& failed = status_a ? ra : rb;
+      const size_t keep = 2000;
+      const std::string tail = failed.console.size() > keep
+                                   ? failed.console.substr(failed.console.size() - keep)
+                                   : failed.console;
       t->error = "the platform run exited with status " +
-                 std::to_string(status_a ? status_a : status_b) + ":\n" +
-                 (status_a ? ra.errors : rb.errors);
+                 std::to_string(status_a ? status_a : status_b) + ":\n" + tail + failed.errors;
       return false;
     }
     if (!ra.have_totals) {

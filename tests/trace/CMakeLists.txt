@@ -45,3 +45,21 @@ add_test(NAME trace_record_missing_stat
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_missing_stat.sh $<TARGET_FILE:orgsim>
           $<TARGET_FILE:orgsim-run> ${ORGSIM_BFIN_DIR} ${CMAKE_CURRENT_BINARY_DIR}/missing_stat)
 set_tests_properties(trace_record_missing_stat PROPERTIES TIMEOUT 300)
+
+# The ladder's platform runs (in-process, forked children): a program that
+# faults there fails `record` with its status and message.
+add_test(NAME trace_record_platform_failure
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_platform_failure.sh $<TARGET_FILE:orgsim>
+          ${ORGSIM_BFIN_DIR} ${CMAKE_CURRENT_BINARY_DIR}/platform_failure)
+set_tests_properties(trace_record_platform_failure PROPERTIES TIMEOUT 300)
+
+# The row DMA of step 4 changes where data comes from, not what is computed:
+# its recorded frame digests (keypoints, descriptors, matches, inliers,
+# corners) equal step 3's, line for line.
+if(TEST trace_check_step3 AND TEST trace_check_step4)
+  add_test(NAME trace_dma_same_outputs_step4
+    COMMAND sh -c "grep '^digest frame' \"$1\" > \"$3\".3 && grep '^digest frame' \"$2\" > \"$3\".4 && test -s \"$3\".3 && cmp \"$3\".3 \"$3\".4 && echo ok: step 4 digests equal step 3"
+            sh ${CMAKE_CURRENT_BINARY_DIR}/surf_step3.trace ${CMAKE_CURRENT_BINARY_DIR}/surf_step4.trace
+            ${CMAKE_CURRENT_BINARY_DIR}/dma_digests)
+  set_tests_properties(trace_dma_same_outputs_step4 PROPERTIES FIXTURES_REQUIRED "trace_step3;trace_step4")
+endif()
