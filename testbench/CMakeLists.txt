@@ -12,7 +12,7 @@ add_library(orgsim_testbench STATIC organism/organism.cc organism/trace_writer.c
 target_link_libraries(orgsim_testbench PUBLIC orgsim_config MPI::MPI_CXX)
 
 add_executable(orgsim cli/orgsim.cc cli/cli_util.cc cli/bench_vision.cc cli/trace.cc
-  cli/run_module.cc cli/run_organism.cc cli/plot.cc cli/ldr.cc)
+  cli/run_module.cc cli/run_organism.cc cli/plot.cc cli/ldr.cc cli/platform_run.cc)
 target_link_libraries(orgsim PRIVATE orgsim_testbench)
 target_compile_definitions(orgsim PRIVATE
   ORGSIM_VERSION="${PROJECT_VERSION}"

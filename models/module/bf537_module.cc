@@ -179,13 +179,18 @@ void Bf537Module::wire_camera() {
   ppi.set_dma(&ppi_dma_);
   if (camera_sensor_.get() == "none") return;
   std::unique_ptr<FrameSource> source;
-  try {
-    source = open_frame_source(camera_source_.get());
-  } catch (const std::exception& e) {
-    if (camera_source_.get() != default_camera_source()) {
+  if (camera_source_.get() == default_camera_source()) {
+    // Opened at the first frame the sensor outputs: a run that never
+    // starts the camera does not load OpenCV (camera/opencv_backend.h).
+    source = open_frame_source_when_needed(camera_source_.get(), [this](const std::string& e) {
+      log_warning(this, e + ": the camera shows black");
+    });
+  } else {
+    try {
+      source = open_frame_source(camera_source_.get());
+    } catch (const std::exception& e) {
       throw std::runtime_error(camera_source_.key() + ": " + e.what());
     }
-    log_warning(this, std::string(e.what()) + ": the camera shows black");
   }
   try {
     camera = make_sensor(camera_sensor_.get(), "camera", std::move(source));
