@@ -322,7 +322,7 @@ static int sl_integral(const osv_u8 *src, const osv_u32 *ii) {
 
 /* 2x2 mean downscale (osv_downscale2_grey), with SL_DMA from pairs of
  * rows streamed into L1. */
-static int sl_downscale(const osv_u8 *src, const osv_u8 *dst) {
+__attribute__((unused)) static int sl_downscale(const osv_u8 *src, const osv_u8 *dst) {
 #if SL_DMA
   if (src->width > SL_CHUNK_BYTES / 2 || (src->height & 1)) return OSV_ERR_SIZE;
   sl_rows s;
