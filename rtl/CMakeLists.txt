@@ -1,5 +1,8 @@
-# Verilog blocks, Verilated into C++ models with Verilator's CMake package.
+# Verilog blocks, Verilated into C++ models with Verilator's CMake package
+# (docs/rtl.md).
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+find_program(ORGSIM_VERILATOR verilator REQUIRED)
+find_program(ORGSIM_VERILATOR_COVERAGE verilator_coverage)
 
 # Camera timing at QQVGA so the test simulates whole frames quickly; the
 # model in models/ instantiates it with the configured geometry.
@@ -10,3 +13,35 @@ verilate(orgsim_rtl_cam_timing
   PREFIX Vcam_timing
   VERILATOR_ARGS -Wall -GWIDTH=160 -GHEIGHT=120 -GHBLANK=20 -GVSYNC_LINES=2 -GVBLANK_LINES=3)
 target_compile_options(orgsim_rtl_cam_timing PRIVATE -w)
+
+# Every block alone, with line coverage, for its unit testbench
+# (tests/rtl/); the coverage data goes to docs/rtl.md.
+set(ORGSIM_RTL_BLOCKS
+  "ov7670_video|camera/ov7670_video.sv"
+  "ppi_rx|ppi/ppi_rx.sv"
+  "cam_ppi|top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv")
+foreach(block ${ORGSIM_RTL_BLOCKS})
+  string(REPLACE "|" ";" parts "${block}")
+  list(GET parts 0 top)
+  list(GET parts 1 srcs)
+  separate_arguments(srcs)
+  add_library(orgsim_rtl_${top}_cov STATIC)
+  verilate(orgsim_rtl_${top}_cov
+    SOURCES ${srcs}
+    TOP_MODULE ${top}
+    PREFIX V${top}
+    COVERAGE
+    VERILATOR_ARGS -Wall --coverage-line -Wno-fatal)
+  target_compile_options(orgsim_rtl_${top}_cov PRIVATE -w)
+endforeach()
+
+# The model the module's RTL camera path runs (models/rtl/): no coverage,
+# optimised for speed.
+add_library(orgsim_rtl_cam_ppi STATIC)
+verilate(orgsim_rtl_cam_ppi
+  SOURCES top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv
+  TOP_MODULE cam_ppi
+  PREFIX Vcam_ppi
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
+target_compile_options(orgsim_rtl_cam_ppi PRIVATE -w)
+set_target_properties(orgsim_rtl_cam_ppi PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -16,6 +16,41 @@ if(ORGSIM_WITH_SYSTEMC)
   orgsim_gtest(rtl_cam_timing SOURCES rtl/test_cam_timing.cc LIBS orgsim_rtl_cam_timing)
   # Verilator's runtime headers are not -Wextra clean.
   target_compile_options(rtl_cam_timing PRIVATE -Wno-unused-parameter)
+  # Unit testbenches of the camera/PPI blocks (docs/rtl.md): one CTest per
+  # program so that each writes its line coverage once, for rtl_coverage.
+  foreach(block ov7670_video ppi_rx cam_ppi)
+    add_executable(rtl_${block} rtl/test_${block}.cc)
+    target_link_libraries(rtl_${block} PRIVATE orgsim_rtl_${block}_cov GTest::gtest)
+    target_include_directories(rtl_${block} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl)
+    target_compile_options(rtl_${block} PRIVATE -Wno-unused-parameter)
+    add_test(NAME rtl_${block} COMMAND rtl_${block})
+    set_tests_properties(rtl_${block} PROPERTIES
+      ENVIRONMENT ORGSIM_RTL_COVERAGE=${CMAKE_CURRENT_BINARY_DIR}/rtl_${block}.coverage.dat
+      FIXTURES_SETUP rtl_coverage_data)
+  endforeach()
+  # verilator --lint-only -Wall of every block and of the top (no waivers
+  # beyond the `unused_ok` wires naming the bits a block does not use).
+  foreach(lint
+      "camera/cam_timing.v"
+      "camera/ov7670_video.sv"
+      "ppi/ppi_rx.sv"
+      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv")
+    separate_arguments(srcs UNIX_COMMAND "${lint}")
+    list(GET srcs 0 first)
+    get_filename_component(block ${first} NAME_WE)
+    add_test(NAME rtl_lint_${block}
+      COMMAND ${ORGSIM_VERILATOR} --lint-only -Wall ${srcs}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/rtl)
+  endforeach()
+  # Line coverage of the unit testbenches, annotated into the build tree;
+  # the summary goes to docs/rtl.md.
+  if(ORGSIM_VERILATOR_COVERAGE)
+    add_test(NAME rtl_coverage
+      COMMAND ${CMAKE_COMMAND} -DCOVERAGE=${ORGSIM_VERILATOR_COVERAGE}
+              -DDIR=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}/rtl
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/rtl/coverage.cmake)
+    set_tests_properties(rtl_coverage PROPERTIES FIXTURES_REQUIRED rtl_coverage_data)
+  endif()
 
   # SystemC models: SystemC owns main() and calls sc_main, so these link
   # gtest without its main and run as one CTest test each.

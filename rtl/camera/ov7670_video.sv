@@ -1,0 +1,249 @@
+// Output side of the OmniVision OV7670 camera: PCLK, HREF, VSYNC and D[7:0]
+// with the line and frame timing its registers select (OV7670 datasheet
+// V1.4, "VGA Frame Timing", "Horizontal Timing", register table; docs/rtl.md).
+//
+// The picture itself (array, ISP, YUV conversion) is outside: the block asks
+// for byte `rd_col` of output line `rd_line` with `rd_en` and takes `rd_data`
+// at the next rising clock edge, as from a synchronous line-buffer RAM.
+//
+// Clocks and counters:
+//   clk        the sensor's master clock, XCLK after the DBLV PLL;
+//   CLKRC      divides it into the internal pixel clock (bit 6: no division,
+//              else CLKRC[5:0] + 1);
+//   COM14[4]   divides the pixel clock once more for PCLK and the data
+//              (2^COM14[2:0], at most 16);
+//   a line is 2 * line_tp pixel clocks (tP = 2 pixel clocks for YUV 4:2:2),
+//   a frame `frame_lines` lines (784 and 510 on the OV7670).
+// Vertical: VSYNC for the first 3 lines, the window VSTRT..VSTOP (10 bits
+// with VREF[1:0]/[3:2]) starts at line 20 for the reset value 12 and moves
+// with it; output line k is window line floor(k * window / height).
+// Horizontal: HREF starts with the line for HSTART = 136 (11 bits with
+// HREF[2:0], the reset value) and moves with it; it stays high for the
+// output width's bytes (cropped to HSTOP - HSTART).
+// Registers are latched at each frame start, as the sensor applies them.
+//
+// The counters run one master clock ahead of the pins: the cycle the pins
+// show position p, the counters hold p + 1 and the byte for p + 1 is read.
+module ov7670_video (
+    input logic clk,
+    input logic rst,  // restart: the next rising edge after it puts a new frame on the pins
+
+    input logic [ 7:0] reg_clkrc,   // 0x11
+    input logic [ 7:0] reg_com3,    // 0x0C
+    input logic [ 7:0] reg_com7,    // 0x12
+    input logic [ 7:0] reg_com10,   // 0x15
+    input logic [ 7:0] reg_com14,   // 0x3E
+    input logic [ 7:0] reg_dcw,     // 0x72 SCALING_DCWCTR
+    input logic [ 7:0] reg_hstart,  // 0x17
+    input logic [ 7:0] reg_hstop,   // 0x18
+    input logic [ 7:0] reg_href,    // 0x32
+    input logic [ 7:0] reg_vstrt,   // 0x19
+    input logic [ 7:0] reg_vstop,   // 0x1A
+    input logic [ 7:0] reg_vref,    // 0x03
+    input logic [11:0] line_tp,     // pixel times per line (784)
+    input logic [11:0] frame_lines, // lines per frame (510)
+
+    output logic        rd_en,
+    output logic [ 9:0] rd_line,
+    output logic [10:0] rd_col,
+    input  logic [ 7:0] rd_data,
+
+    output logic       pclk,
+    output logic       href,
+    output logic       vsync,
+    output logic [7:0] d,
+
+    output logic frame_start,  // the pins show the first cycle of a frame
+    output logic line_next     // the next cycle's pins start a line
+);
+  localparam int VSYNC_LINES = 3;  // datasheet: VSYNC high for 3 tLINE
+  localparam int FIRST_LINE = 20;  // 3 + 17 tLINE before the first HREF
+  localparam int VSTART_RESET = 12;  // {VSTRT 0x03, VREF[1:0] 0}
+  localparam int HSTART_RESET = 136;  // {HSTART 0x11, HREF[2:0] 0}
+  localparam int ARRAY_LINES = 480;
+
+  // ---- configuration latched at the frame start ----------------------------
+  logic [ 6:0] c_clkrc_div;  // master clocks per pixel clock, 1..64
+  logic [ 4:0] c_pclk_div;  // pixel clocks per byte, 1..16
+  logic [11:0] c_line_clocks;  // pixel clocks per line
+  logic [11:0] c_frame_lines;
+  logic [10:0] c_line_bytes;  // bytes per HREF
+  logic [11:0] c_href_offset;  // pixel clocks from line start to HREF
+  logic [11:0] c_first_line;  // sensor line of the window's first line
+  logic [ 9:0] c_window;  // window lines (A)
+  logic [ 9:0] c_height;  // output lines (H <= A)
+  logic        c_href_low, c_vsync_low, c_pclk_rev;
+
+  // Decoding of the register inputs (used when latching).
+  logic [ 9:0] n_width, n_height;
+  logic [10:0] n_hstart, n_hstop, n_hwin;
+  logic [ 9:0] n_vstart, n_vstop, n_vwin;
+  logic [ 2:0] n_pdiv_log;
+  logic [11:0] n_first;
+  always_comb begin
+    if (reg_com7[5]) begin
+      n_width = 10'd352;
+      n_height = 10'd288;
+    end else if (reg_com7[4]) begin
+      n_width = 10'd320;
+      n_height = 10'd240;
+    end else if (reg_com7[3]) begin
+      n_width = 10'd176;
+      n_height = 10'd144;
+    end else if (reg_com3[2]) begin
+      // DCW down-sampling of VGA by 2^n per direction (n = 0..3).
+      n_width = 10'd640 >> reg_dcw[1:0];
+      n_height = 10'd480 >> reg_dcw[5:4];
+    end else begin
+      n_width = 10'd640;
+      n_height = 10'd480;
+    end
+    n_hstart = {reg_hstart, reg_href[2:0]};
+    n_hstop = {reg_hstop, reg_href[5:3]};
+    n_hwin = (n_hstop >= n_hstart) ? n_hstop - n_hstart : n_hstop + line_tp[10:0] - n_hstart;
+    n_vstart = {reg_vstrt, reg_vref[1:0]};
+    n_vstop = {reg_vstop, reg_vref[3:2]};
+    n_vwin = (n_vstop > n_vstart) ? n_vstop - n_vstart : 10'd1;
+    if (n_vwin > 10'(ARRAY_LINES)) n_vwin = 10'(ARRAY_LINES);
+    n_pdiv_log = reg_com14[4] ? ((reg_com14[2:0] > 3'd4) ? 3'd4 : reg_com14[2:0]) : 3'd0;
+    // FIRST_LINE > VSTART_RESET: the window never reaches into VSYNC.
+    n_first = 12'(n_vstart) + 12'(FIRST_LINE - VSTART_RESET);
+  end
+
+  // ---- position counters (one clock ahead of the pins) ----------------------
+  logic [ 6:0] pre;  // master clock within the pixel clock
+  logic [ 4:0] pph;  // pixel clock within the byte
+  logic [11:0] hcount;  // pixel clock within the line
+  logic [11:0] vcount;  // line within the frame
+  logic [ 9:0] out_line;  // next output line
+  logic [ 9:0] dda;  // (window line * H) mod A
+  logic        line_is_output;  // the current line carries an output line
+  logic [10:0] byte_index;
+
+  wire         last_pre = pre == c_clkrc_div - 7'd1;
+  wire         last_pph = pph == c_pclk_div - 5'd1;
+  wire         last_h = hcount == c_line_clocks - 12'd1;
+  wire         last_v = vcount == c_frame_lines - 12'd1;
+  wire         wrap_frame = last_pre && last_h && last_v;
+
+  // Window bookkeeping for the line after the current one.
+  wire  [11:0] v_next = last_v ? 12'd0 : vcount + 12'd1;
+  wire         in_window_next = v_next >= c_first_line && v_next < c_first_line + 12'(c_window);
+  wire  [ 9:0] win_next = 10'(v_next - c_first_line);
+  // Output line at window line s iff s*H mod A is 0 or above A - H.
+  wire  [10:0] dda_sum = 11'(dda) + 11'(c_height);
+  wire  [ 9:0] dda_next = (win_next == 10'd0) ? 10'd0 :
+                          (dda_sum >= 11'(c_window)) ? 10'(dda_sum - 11'(c_window)) : 10'(dda_sum);
+  wire  [ 9:0] outputs_done = out_line + (line_is_output ? 10'd1 : 10'd0);
+
+  // HREF window of the current line, in pixel clocks.
+  wire  [15:0] href_len = 16'(c_line_bytes) * 16'(c_pclk_div);
+  wire         h_active = line_is_output && hcount >= c_href_offset &&
+                          16'(hcount) < 16'(c_href_offset) + href_len;
+
+  always_ff @(posedge clk) begin
+    if (rst || wrap_frame) begin
+      // Latch the configuration for the frame that starts.
+      c_clkrc_div <= reg_clkrc[6] ? 7'd1 : 7'(reg_clkrc[5:0]) + 7'd1;
+      c_pclk_div <= 5'd1 << n_pdiv_log;
+      c_line_clocks <= {line_tp[10:0], 1'b0};
+      c_frame_lines <= frame_lines;
+      c_line_bytes <= ((n_hwin < 11'(n_width)) ? n_hwin : 11'(n_width)) << 1;
+      c_href_offset <= (n_hstart >= 11'(HSTART_RESET)) ? {n_hstart - 11'(HSTART_RESET), 1'b0} :
+                                                          12'd0;
+      c_first_line <= n_first;
+      c_window <= n_vwin;
+      c_height <= (n_height < n_vwin) ? n_height : n_vwin;
+      c_href_low <= reg_com10[3];
+      c_vsync_low <= reg_com10[1];
+      c_pclk_rev <= reg_com10[4];
+      pre <= 7'd0;
+      pph <= 5'd0;
+      hcount <= 12'd0;
+      vcount <= 12'd0;
+      out_line <= 10'd0;
+      dda <= 10'd0;
+      line_is_output <= 1'b0;
+      byte_index <= 11'd0;
+    end else begin
+      pre <= last_pre ? 7'd0 : pre + 7'd1;
+      if (last_pre) begin
+        pph <= last_pph ? 5'd0 : pph + 5'd1;
+        if (h_active && last_pph) byte_index <= byte_index + 11'd1;
+        if (last_h) begin
+          pph <= 5'd0;
+          hcount <= 12'd0;
+          vcount <= v_next;
+          byte_index <= 11'd0;
+          if (line_is_output) out_line <= out_line + 10'd1;
+          if (in_window_next) begin
+            // The first window line always carries output line 0.
+            dda <= dda_next;
+            line_is_output <= outputs_done < c_height &&
+                (dda_next == 10'd0 || dda_next > c_window - c_height);
+          end else begin
+            line_is_output <= 1'b0;
+          end
+        end else begin
+          hcount <= hcount + 12'd1;
+        end
+      end
+    end
+  end
+
+  // Byte request for the position the counters hold; the pins show it next.
+  assign rd_en = h_active && pph == 5'd0 && pre == 7'd0;
+  assign rd_line = out_line;
+  assign rd_col = byte_index;
+
+  // ---- pins -----------------------------------------------------------------
+  logic href_q, vsync_q, pclk_q, frame_start_q;
+  // Total master clocks per byte and the position inside it.
+  wire  [11:0] byte_clocks = 12'(c_pclk_div) * 12'(c_clkrc_div);
+  wire  [11:0] byte_phase = 12'(pph) * 12'(c_clkrc_div) + 12'(pre);
+  always_ff @(posedge clk) begin
+    if (rst) begin
+      href_q <= 1'b0;
+      vsync_q <= 1'b0;
+      pclk_q <= 1'b0;
+      d <= 8'd0;
+      frame_start_q <= 1'b0;
+    end else begin
+      href_q <= h_active;
+      vsync_q <= vcount < 12'(VSYNC_LINES);
+      // PCLK falls when a byte starts (D changes) and rises half-way.
+      pclk_q <= byte_phase >= (byte_clocks >> 1) && byte_clocks != 12'd1;
+      d <= rd_en ? rd_data : (h_active ? d : 8'd0);
+      frame_start_q <= pre == 7'd0 && hcount == 12'd0 && vcount == 12'd0;
+    end
+  end
+  // Register bits with other functions (not modelled, docs/rtl.md).
+  wire unused_ok = &{
+    1'b0,
+    line_tp[11],
+    reg_clkrc[7],
+    reg_com3[7:3],
+    reg_com3[1:0],
+    reg_com7[7:6],
+    reg_com7[2:0],
+    reg_com10[7:5],
+    reg_com10[2],
+    reg_com10[0],
+    reg_com14[7:5],
+    reg_com14[3],
+    reg_dcw[7:6],
+    reg_dcw[3:2],
+    reg_href[7:6],
+    reg_vref[7:4]
+  };
+
+  // One master clock per byte: PCLK is the inverted master clock, so D
+  // changes on its falling edge and is stable at its rising edge
+  // (COM10[4] reverses it).
+  wire pclk_undivided = byte_clocks == 12'd1;
+  assign pclk = (pclk_undivided ? ~clk : pclk_q) ^ c_pclk_rev;
+  assign href = href_q ^ c_href_low;
+  assign vsync = vsync_q ^ c_vsync_low;
+  assign frame_start = frame_start_q;
+  assign line_next = pre == 7'd0 && hcount == 12'd0;
+endmodule
