@@ -45,9 +45,14 @@ add_library(orgsim_models STATIC
   timer/gp_timers.cc
   profile/profiler.cc
   gdb/gdb_server.cc
+  rtl/rtl_camera.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)
+# The camera connector at pin level (module.camera.model=rtl): the Verilated
+# rtl/top/cam_ppi.sv; Verilator's headers are not -Wextra clean.
+target_link_libraries(orgsim_models PRIVATE orgsim_rtl_cam_ppi)
+set_source_files_properties(rtl/rtl_camera.cc PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 # Camera frame sources: image files and videos read with OpenCV.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 target_include_directories(orgsim_models PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -48,6 +48,7 @@ void OvSensor::power_on_reset() {
   reset_registers();
   reset_pending_ = true;
   reset_ev_.notify(sc_core::SC_ZERO_TIME);
+  if (on_timing_reset) on_timing_reset();
 }
 
 void OvSensor::reset_registers() {
@@ -64,6 +65,7 @@ void OvSensor::write_register(uint8_t addr, uint8_t value) {
     reset_registers();
     reset_pending_ = true;
     reset_ev_.notify(sc_core::SC_ZERO_TIME);
+    if (on_timing_reset) on_timing_reset();
     return;
   }
   regs_[addr] = value;
@@ -123,9 +125,33 @@ bool OvSensor::wait_until(const sc_core::sc_time& t) {
   return !reset_pending_;
 }
 
+const std::vector<uint8_t>& OvSensor::frame_bytes(uint64_t index, const sc_core::sc_time& at,
+                                                  const SensorMode& m) {
+  // Convert once per picture and mode; a still image is reused.
+  Image picture;
+  if (!source_ || !source_->next_frame(index, at, picture)) picture = black(m);
+  const bool same_mode = cached_w_ == m.width && cached_h_ == m.height &&
+                         cached_order_ == m.order && cached_range_ == m.range;
+  if (picture.id != cached_id_ || !same_mode || frame_bytes_.empty()) {
+    frame_bytes_ = rgb_to_yuv422(scale_image(picture, m.width, m.height), m.order, m.range);
+    cached_id_ = picture.id;
+    cached_w_ = m.width;
+    cached_h_ = m.height;
+    cached_order_ = m.order;
+    cached_range_ = m.range;
+  }
+  converted_frame_ = index;
+  return frame_bytes_;
+}
+
 void OvSensor::run() {
   for (;;) {
     reset_pending_ = false;
+    if (!video_output_) {
+      // Another model drives the pins: only resets matter (their hook).
+      sc_core::wait(reset_ev_);
+      continue;
+    }
     const SensorMode m = mode();
     if (m.raw_or_rgb && !warned_format_) {
       log_warning(this, std::string(spec_.model) +
@@ -185,20 +211,7 @@ void OvSensor::run() {
       }
       if (!sink_ || !sink_->video_listening()) continue;
       if (!converted) {
-        // Convert once per picture and mode; a still image is reused.
-        Image picture;
-        if (!source_ || !source_->next_frame(index, start, picture)) picture = black(m);
-        const bool same_mode = cached_w_ == m.width && cached_h_ == m.height &&
-                               cached_order_ == m.order && cached_range_ == m.range;
-        if (picture.id != cached_id_ || !same_mode || frame_bytes_.empty()) {
-          frame_bytes_ = rgb_to_yuv422(scale_image(picture, m.width, m.height), m.order, m.range);
-          cached_id_ = picture.id;
-          cached_w_ = m.width;
-          cached_h_ = m.height;
-          cached_order_ = m.order;
-          cached_range_ = m.range;
-        }
-        converted_frame_ = index;
+        frame_bytes(index, start, m);
         converted = true;
       }
       l.data = frame_bytes_.data() + size_t(k) * line_bytes;

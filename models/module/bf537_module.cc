@@ -50,6 +50,14 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
                      "camera on the PPI and TWI: ov7670, ov9655, ov7725 or none"),
       camera_source_(this, "camera.source", default_camera_source(),
                      "camera pictures: an image, a comma list, a glob or a video file"),
+      camera_model_(this, "camera.model", std::string("tlm"),
+                    "camera output and PPI front end: tlm, or rtl (Verilated pins, docs/rtl.md)"),
+      camera_vcd_(this, "camera.vcd", std::string(),
+                  "with camera.model=rtl: VCD file of the camera pins and PPI words"),
+      camera_vcd_from_(this, "camera.vcd_from", sc_core::SC_ZERO_TIME,
+                       "start of the waveform's time window"),
+      camera_vcd_until_(this, "camera.vcd_until", sc_core::sc_time(100, sc_core::SC_MS),
+                        "end of the waveform's time window"),
       flash_page_pin_(this, "flash_page_pin", std::string("PF4"),
                       "GPIO selecting the flash's upper 2 MB (CM-BF537E: PF4)") {
   core.socket.bind(bus.target);
@@ -177,7 +185,22 @@ void Bf537Module::wire_camera() {
   twi.irq.connect(&sic, IRQ_TWI);
   ppi.error_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, kPpiErrorIrqSource);
   ppi.set_dma(&ppi_dma_);
-  if (camera_sensor_.get() == "none") return;
+  const std::string& model = camera_model_.get();
+  if (model != "tlm" && model != "rtl") {
+    throw std::invalid_argument(camera_model_.key() + ": '" + model + "': expected tlm or rtl");
+  }
+  if (model != "rtl" && !camera_vcd_.get().empty()) {
+    throw std::invalid_argument(camera_vcd_.key() +
+                                ": the waveform is of the RTL camera's pins (set " +
+                                camera_model_.key() + "=rtl)");
+  }
+  if (camera_sensor_.get() == "none") {
+    if (model == "rtl") {
+      throw std::invalid_argument(camera_model_.key() + "=rtl needs a camera (" +
+                                  camera_sensor_.key() + " is none)");
+    }
+    return;
+  }
   std::unique_ptr<FrameSource> source;
   try {
     source = open_frame_source(camera_source_.get());
@@ -193,6 +216,21 @@ void Bf537Module::wire_camera() {
     throw std::invalid_argument(camera_sensor_.key() + ": " + e.what());
   }
   twi_bus.attach(camera->sccb_address(), camera.get());
+  if (model == "rtl") {
+    try {
+      rtl_camera = std::make_unique<RtlCameraPpi>("rtl_camera", *camera, ppi);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(camera_model_.key() + "=rtl: " + e.what());
+    }
+    if (!camera_vcd_.get().empty()) {
+      if (camera_vcd_until_.get() <= camera_vcd_from_.get()) {
+        throw std::invalid_argument(camera_vcd_until_.key() + " must lie after " +
+                                    camera_vcd_from_.key());
+      }
+      rtl_camera->trace_vcd(camera_vcd_.get(), camera_vcd_from_.get(), camera_vcd_until_.get());
+    }
+    return;
+  }
   camera->connect(&ppi);
 }
 

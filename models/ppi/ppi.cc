@@ -196,16 +196,18 @@ void Ppi::capture(const VideoLine& l, uint32_t delay, uint32_t count) {
   for (uint32_t from = 0; from < n;) {
     const uint32_t len = std::min(kChunkBytes, n - from);
     const sc_core::sc_time at = l.byte_time(sample_index_[from + len - 1]);
-    last_sample_ = at;
-    const uint32_t taken = dma_ ? dma_->dma_receive(buffer_.data() + from, len, at) : 0;
-    bytes_delivered_ += taken;
-    if (taken < len) {
-      // Data the DMA channel did not take overflows the PPI FIFO.
-      raise(PPI_OVR);
-      break;
-    }
+    if (deliver(buffer_.data() + from, len, at) < len) break;
     from += len;
   }
+}
+
+uint32_t Ppi::deliver(const uint8_t* data, uint32_t len, const sc_core::sc_time& at) {
+  last_sample_ = at;
+  const uint32_t taken = dma_ ? dma_->dma_receive(data, len, at) : 0;
+  bytes_delivered_ += taken;
+  // Data the DMA channel did not take overflows the PPI FIFO.
+  if (taken < len) raise(PPI_OVR);
+  return taken;
 }
 
 }  // namespace orgsim::models

@@ -54,7 +54,7 @@ module ov7670_video (
     output logic [7:0] d,
 
     output logic frame_start,  // the pins show the first cycle of a frame
-    output logic line_next     // the next cycle's pins start a line
+    output logic line_next     // the next rising edge starts a line in the counters
 );
   localparam int VSYNC_LINES = 3;  // datasheet: VSYNC high for 3 tLINE
   localparam int FIRST_LINE = 20;  // 3 + 17 tLINE before the first HREF
@@ -74,41 +74,45 @@ module ov7670_video (
   logic [ 9:0] c_height;  // output lines (H <= A)
   logic        c_href_low, c_vsync_low, c_pclk_rev;
 
-  // Decoding of the register inputs (used when latching).
-  logic [ 9:0] n_width, n_height;
-  logic [10:0] n_hstart, n_hstop, n_hwin;
-  logic [ 9:0] n_vstart, n_vstop, n_vwin;
-  logic [ 2:0] n_pdiv_log;
-  logic [11:0] n_first;
-  always_comb begin
-    if (reg_com7[5]) begin
-      n_width = 10'd352;
-      n_height = 10'd288;
-    end else if (reg_com7[4]) begin
-      n_width = 10'd320;
-      n_height = 10'd240;
-    end else if (reg_com7[3]) begin
-      n_width = 10'd176;
-      n_height = 10'd144;
-    end else if (reg_com3[2]) begin
-      // DCW down-sampling of VGA by 2^n per direction (n = 0..3).
-      n_width = 10'd640 >> reg_dcw[1:0];
-      n_height = 10'd480 >> reg_dcw[5:4];
-    end else begin
-      n_width = 10'd640;
-      n_height = 10'd480;
-    end
-    n_hstart = {reg_hstart, reg_href[2:0]};
-    n_hstop = {reg_hstop, reg_href[5:3]};
-    n_hwin = (n_hstop >= n_hstart) ? n_hstop - n_hstart : n_hstop + line_tp[10:0] - n_hstart;
-    n_vstart = {reg_vstrt, reg_vref[1:0]};
-    n_vstop = {reg_vstop, reg_vref[3:2]};
-    n_vwin = (n_vstop > n_vstart) ? n_vstop - n_vstart : 10'd1;
-    if (n_vwin > 10'(ARRAY_LINES)) n_vwin = 10'(ARRAY_LINES);
-    n_pdiv_log = reg_com14[4] ? ((reg_com14[2:0] > 3'd4) ? 3'd4 : reg_com14[2:0]) : 3'd0;
-    // FIRST_LINE > VSTART_RESET: the window never reaches into VSYNC.
-    n_first = 12'(n_vstart) + 12'(FIRST_LINE - VSTART_RESET);
-  end
+  // Decoding of the register inputs, evaluated only when latching (the
+  // registers do not cost anything between frame starts).
+  // Output size: COM7 CIF/QVGA/QCIF, else VGA down-sampled by DCW
+  // (COM3[2]) by 2^n per direction (n = 0..3).
+  // com7_size = COM7[5:3], dcw_on = COM3[2], dcw_shift = its DCWCTR field.
+  function automatic logic [9:0] output_width(input logic [2:0] com7_size, input logic dcw_on,
+                                              input logic [1:0] dcw_shift);
+    if (com7_size[2]) return 10'd352;
+    if (com7_size[1]) return 10'd320;
+    if (com7_size[0]) return 10'd176;
+    if (dcw_on) return 10'd640 >> dcw_shift;
+    return 10'd640;
+  endfunction
+
+  function automatic logic [9:0] output_height(input logic [2:0] com7_size, input logic dcw_on,
+                                               input logic [1:0] dcw_shift);
+    if (com7_size[2]) return 10'd288;
+    if (com7_size[1]) return 10'd240;
+    if (com7_size[0]) return 10'd144;
+    if (dcw_on) return 10'd480 >> dcw_shift;
+    return 10'd480;
+  endfunction
+
+  // Horizontal window in tP: HSTART/HSTOP with HREF[2:0]/[5:3], wrapping at
+  // the line end.
+  function automatic logic [10:0] hwindow(input logic [10:0] start, input logic [10:0] stop,
+                                          input logic [10:0] tp);
+    return (stop >= start) ? stop - start : stop + tp - start;
+  endfunction
+
+  // Vertical window in lines (VSTRT/VSTOP with VREF), at most the array.
+  function automatic logic [9:0] vwindow(input logic [9:0] start, input logic [9:0] stop);
+    logic [9:0] lines = (stop > start) ? stop - start : 10'd1;
+    return (lines > 10'(ARRAY_LINES)) ? 10'(ARRAY_LINES) : lines;
+  endfunction
+
+  function automatic logic [10:0] min11(input logic [10:0] a, input logic [10:0] b);
+    return (a < b) ? a : b;
+  endfunction
 
   // ---- position counters (one clock ahead of the pins) ----------------------
   logic [ 6:0] pre;  // master clock within the pixel clock
@@ -145,15 +149,24 @@ module ov7670_video (
     if (rst || wrap_frame) begin
       // Latch the configuration for the frame that starts.
       c_clkrc_div <= reg_clkrc[6] ? 7'd1 : 7'(reg_clkrc[5:0]) + 7'd1;
-      c_pclk_div <= 5'd1 << n_pdiv_log;
+      // COM14[4]: PCLK divided by 2^COM14[2:0], at most 16.
+      c_pclk_div <= !reg_com14[4] ? 5'd1 : (reg_com14[2:0] > 3'd4) ? 5'd16 : 5'd1 << reg_com14[2:0];
       c_line_clocks <= {line_tp[10:0], 1'b0};
       c_frame_lines <= frame_lines;
-      c_line_bytes <= ((n_hwin < 11'(n_width)) ? n_hwin : 11'(n_width)) << 1;
-      c_href_offset <= (n_hstart >= 11'(HSTART_RESET)) ? {n_hstart - 11'(HSTART_RESET), 1'b0} :
-                                                          12'd0;
-      c_first_line <= n_first;
-      c_window <= n_vwin;
-      c_height <= (n_height < n_vwin) ? n_height : n_vwin;
+      c_line_bytes <= min11(hwindow({reg_hstart, reg_href[2:0]}, {reg_hstop, reg_href[5:3]},
+                                    line_tp[10:0]),
+                            {1'b0, output_width(reg_com7[5:3], reg_com3[2], reg_dcw[1:0])}) << 1;
+      // HREF moves with HSTART from its reset value (2 pixel clocks per tP).
+      c_href_offset <= ({reg_hstart, reg_href[2:0]} >= 11'(HSTART_RESET)) ?
+                       {{reg_hstart, reg_href[2:0]} - 11'(HSTART_RESET), 1'b0} : 12'd0;
+      // The first window line moves with VSTRT (FIRST_LINE > VSTART_RESET:
+      // the window never reaches into VSYNC).
+      c_first_line <= 12'({reg_vstrt, reg_vref[1:0]}) + 12'(FIRST_LINE - VSTART_RESET);
+      c_window <= vwindow({reg_vstrt, reg_vref[1:0]}, {reg_vstop, reg_vref[3:2]});
+      c_height <= (output_height(reg_com7[5:3], reg_com3[2], reg_dcw[5:4]) <
+                   vwindow({reg_vstrt, reg_vref[1:0]}, {reg_vstop, reg_vref[3:2]})) ?
+                  output_height(reg_com7[5:3], reg_com3[2], reg_dcw[5:4]) :
+                  vwindow({reg_vstrt, reg_vref[1:0]}, {reg_vstop, reg_vref[3:2]});
       c_href_low <= reg_com10[3];
       c_vsync_low <= reg_com10[1];
       c_pclk_rev <= reg_com10[4];
@@ -245,5 +258,8 @@ module ov7670_video (
   assign href = href_q ^ c_href_low;
   assign vsync = vsync_q ^ c_vsync_low;
   assign frame_start = frame_start_q;
-  assign line_next = pre == 7'd0 && hcount == 12'd0;
+  // A model driving this block from a transaction-level simulation stops
+  // here to sample register changes: the configuration latch (at a frame's
+  // first line) happens at the next rising edge.
+  assign line_next = last_pre && last_h;
 endmodule

@@ -48,6 +48,12 @@ constexpr const char* kRunUsage =
     "  --gdb PORT            wait for bfin-elf-gdb on 127.0.0.1:PORT (target remote :PORT)\n"
     "  --timing on|off       the cycle model (module.core.timing)\n"
     "  --camera SOURCE       the camera's frame source (module.camera.source)\n"
+    "  --camera-model tlm|rtl\n"
+    "                        rtl: the camera pins and PPI front end as Verilated RTL\n"
+    "                        (module.camera.model, docs/rtl.md)\n"
+    "  --vcd FILE            with rtl: the camera pins' waveform (module.camera.vcd)\n"
+    "  --vcd-window FROM:UNTIL\n"
+    "                        its simulated time window (default 0:100ms)\n"
     "  --set KEY=VALUE       any model property; --list-properties shows them\n"
     "  --list-properties     print every property with its value and exit\n"
     "  --quiet               no summary on stderr\n"
@@ -136,6 +142,25 @@ bool parse(int argc, char** argv, RunOptions* o) {
     } else if (a == "--camera") {
       if (!need()) return false;
       props.set("module.camera.source", value);
+    } else if (a == "--camera-model") {
+      if (!need()) return false;
+      if (value != "tlm" && value != "rtl") {
+        std::fprintf(stderr, "orgsim run: --camera-model takes tlm or rtl\n");
+        return false;
+      }
+      props.set("module.camera.model", value);
+    } else if (a == "--vcd") {
+      if (!need()) return false;
+      props.set("module.camera.vcd", value);
+    } else if (a == "--vcd-window") {
+      if (!need()) return false;
+      const size_t colon = value.find(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == value.size()) {
+        std::fprintf(stderr, "orgsim run: --vcd-window takes FROM:UNTIL (e.g. 30ms:40ms)\n");
+        return false;
+      }
+      props.set("module.camera.vcd_from", value.substr(0, colon));
+      props.set("module.camera.vcd_until", value.substr(colon + 1));
     } else if (a == "--set") {
       if (!need()) return false;
       const size_t e = value.find('=');

@@ -5,15 +5,23 @@
  * HREF on FS1, VSYNC on FS2) and DMA channel 0 in 2D into SDRAM. The
  * program prints the sensor's IDs and the CRC-32 of the frame;
  * tests/firmware compares it with the host's conversion of the same image
- * (camera_expect, the camera model's scaling and YUV functions). */
+ * (camera_expect, the camera model's scaling and YUV functions).
+ * Arguments: size=vga|qvga|qqvga (VGA; QVGA by COM7; QQVGA by the DCW
+ * down-sampler, COM3/SCALING_DCWCTR) and sync=high|low (COM10 HREF and
+ * VSYNC polarity, PPI POLS to match); tests/rtl compares the frames of the
+ * TLM and RTL camera paths with them. */
 #include <orgsim/runtime.h>
 #include <stdio.h>
+#include <string.h>
 
 #define OV7670 0x21
-#define WIDTH 320
-#define HEIGHT 240
+#define MAX_WIDTH 640
+#define MAX_HEIGHT 480
 
-static uint16_t frame[WIDTH * HEIGHT] __attribute__((aligned(32)));
+/* The frame buffer (tests read it by this symbol). */
+uint16_t frame[MAX_WIDTH * MAX_HEIGHT] __attribute__((aligned(32)));
+static unsigned width = 320, height = 240;
+static int sync_low;
 
 static uint32_t crc32(const void *data, size_t n) {
   const uint8_t *p = data;
@@ -26,11 +34,15 @@ static uint32_t crc32(const void *data, size_t n) {
 }
 
 static int sensor_setup(void) {
-  static const uint8_t regs[][2] = {
-      {0x12, 0x10}, /* COM7: QVGA, YUV */
-      {0x3A, 0x04}, /* TSLB: YUYV with COM13 UV swap off */
-      {0x3D, 0xC0}, /* COM13: gamma, UV saturation auto, no UV swap */
-      {0x40, 0xC0}, /* COM15: output range 00..FF */
+  const uint8_t com7 = width == 320 ? 0x10 : 0x00; /* QVGA, else VGA; YUV */
+  const uint8_t regs[][2] = {
+      {0x12, com7},
+      {0x3A, 0x04},                       /* TSLB: YUYV with COM13 UV swap off */
+      {0x3D, 0xC0},                       /* COM13: gamma, UV saturation auto, no UV swap */
+      {0x40, 0xC0},                       /* COM15: output range 00..FF */
+      {0x0C, width == 160 ? 0x04 : 0},    /* COM3: DCW enable for QQVGA */
+      {0x72, width == 160 ? 0x22 : 0x11}, /* SCALING_DCWCTR: 1/4 per direction */
+      {0x15, sync_low ? 0x0A : 0x00},     /* COM10: HREF and VSYNC negative */
   };
   if (sccb_write(OV7670, 0x12, 0x80)) return -1; /* COM7 reset */
   rt_delay_us(2000);                             /* >= 1 ms after reset */
@@ -40,13 +52,29 @@ static int sensor_setup(void) {
   for (unsigned k = 0; k < sizeof regs / sizeof regs[0]; ++k) {
     if (sccb_write(OV7670, regs[k][0], regs[k][1])) return -1;
   }
-  uint8_t com7 = 0;
-  if (sccb_read(OV7670, 0x12, &com7)) return -1;
-  printf("camera: COM7 0x%02x\n", com7);
+  uint8_t got = 0;
+  if (sccb_read(OV7670, 0x12, &got)) return -1;
+  printf("camera: COM7 0x%02x\n", got);
   return 0;
 }
 
-int main(void) {
+int main(int argc, char **argv) {
+  for (int k = 1; k < argc; ++k) {
+    if (!strcmp(argv[k], "size=vga")) {
+      width = 640, height = 480;
+    } else if (!strcmp(argv[k], "size=qvga")) {
+      width = 320, height = 240;
+    } else if (!strcmp(argv[k], "size=qqvga")) {
+      width = 160, height = 120;
+    } else if (!strcmp(argv[k], "sync=low")) {
+      sync_low = 1;
+    } else if (!strcmp(argv[k], "sync=high")) {
+      sync_low = 0;
+    } else {
+      printf("camera: unknown argument '%s' (size=vga|qvga|qqvga sync=high|low)\n", argv[k]);
+      return 2;
+    }
+  }
   twi_init(100, 1);
   if (sensor_setup()) {
     printf("camera: no sensor answers at 0x%02x\n", OV7670);
@@ -57,14 +85,15 @@ int main(void) {
    * the first whole QVGA frame. */
   for (int k = 0; k < 2; ++k) {
     orgsim_marker("capture start", (uint32_t)k);
-    if (ppi_capture_frame(frame, WIDTH, HEIGHT)) {
+    if (ppi_capture_frame_with(frame, (uint16_t)width, (uint16_t)height,
+                               (uint16_t)(sync_low ? PPI_POLS_LOW : 0))) {
       printf("camera: capture %d failed, PPI_STATUS 0x%04x DMA0 0x%04x\n", k, ppi_status(),
              dma_irq_status(0));
       return 1;
     }
     orgsim_marker("capture done", (uint32_t)k);
   }
-  printf("camera: frame %dx%d crc32 %08lx\n", WIDTH, HEIGHT,
-         (unsigned long)crc32(frame, sizeof frame));
+  printf("camera: frame %ux%u crc32 %08lx\n", width, height,
+         (unsigned long)crc32(frame, (size_t)width * height * 2));
   return 0;
 }

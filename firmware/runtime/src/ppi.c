@@ -61,6 +61,10 @@ static void on_dma_error(unsigned id, void *arg) {
 }
 
 int ppi_capture_frame(void *buf, uint16_t width, uint16_t height) {
+  return ppi_capture_frame_with(buf, width, height, 0);
+}
+
+int ppi_capture_frame_with(void *buf, uint16_t width, uint16_t height, uint16_t control) {
   const unsigned ch = 0; /* PMAP PPI at reset */
   ppi_disable();
   dma_stop(ch);
@@ -75,7 +79,8 @@ int ppi_capture_frame(void *buf, uint16_t width, uint16_t height) {
   /* Two bytes per pixel packed into one 16-bit DMA word; one row per
    * line. */
   dma_start(ch, buf, (uint16_t)(WNR | WDSIZE_16 | DMA2D | DI_EN), width, 2, height, 2);
-  ppi_configure((uint16_t)(PPI_RX_EXT_FS23 | PPI_PACK_EN), (uint16_t)(2 * width), 0, height);
+  ppi_configure((uint16_t)(PPI_RX_EXT_FS23 | PPI_PACK_EN | control), (uint16_t)(2 * width), 0,
+                height);
   ppi_enable();
   /* Check and IDLE with interrupts off: the DMA interrupt cannot slip in
    * between; its SIC line still wakes the core (SIC_IWR), and the handler

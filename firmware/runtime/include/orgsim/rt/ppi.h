@@ -27,5 +27,10 @@ void ppi_clear_status(uint16_t bits);
  * (handlers on IRQ_PPI and IRQ_DMA_ERROR for the time of the capture).
  * Returns 0, or -1 on a DMA error or a PPI overrun/underrun/line error. */
 int ppi_capture_frame(void *buf, uint16_t width, uint16_t height);
+/* The same with further PPI_CONTROL bits, e.g. PPI_POLS_LOW for a sensor
+ * whose HREF and VSYNC are active low. */
+int ppi_capture_frame_with(void *buf, uint16_t width, uint16_t height, uint16_t control);
+/* PPI_CONTROL POLS: frame syncs active low. */
+#define PPI_POLS_LOW 0x8000u
 
 #endif /* ORGSIM_RT_PPI_H */

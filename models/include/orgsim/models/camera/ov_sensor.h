@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -85,6 +86,16 @@ class OvSensor : public sc_core::sc_module, public TwiDevice {
   // abandoned (as the COM7 soft reset does).
   void power_on_reset();
 
+  // For a pin-level model of the output side (models/rtl/): false stops
+  // this model's own frame and line events; `on_timing_reset` runs at every
+  // COM7 soft reset and power-on reset (the timing restarts then).
+  void set_video_output(bool on) { video_output_ = on; }
+  std::function<void()> on_timing_reset;
+  // The bytes frame `index` (exposure from `at`) carries in mode `m`, with
+  // the same conversion cache as the model's own output.
+  const std::vector<uint8_t>& frame_bytes(uint64_t index, const sc_core::sc_time& at,
+                                          const SensorMode& m);
+
  protected:
   // The sensor's own decoding of its registers.
   virtual SensorMode decode(double xclk_hz) const = 0;
@@ -118,6 +129,7 @@ class OvSensor : public sc_core::sc_module, public TwiDevice {
   YuvOrder cached_order_{};
   YuvRange cached_range_{};
   bool warned_format_ = false;
+  bool video_output_ = true;
 };
 
 // OV7670 (OmniVision datasheet V1.4 register table; Linux ov7670.c).

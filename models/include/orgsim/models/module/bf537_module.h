@@ -27,6 +27,7 @@
 #include "orgsim/models/gpio/gpio.h"
 #include "orgsim/models/pll/pll.h"
 #include "orgsim/models/rtc/rtc.h"
+#include "orgsim/models/rtl/rtl_camera.h"
 #include "orgsim/models/ppi/ppi.h"
 #include "orgsim/models/ppi/ppi_dma.h"
 #include "orgsim/models/sic/sic.h"
@@ -83,6 +84,9 @@ class Bf537Module : public sc_core::sc_module {
   Twi twi;
   Ppi ppi;
   std::unique_ptr<OvSensor> camera;
+  // module.camera.model=rtl: the sensor's output side and the PPI's receive
+  // front end as Verilated RTL (docs/rtl.md); nullptr for the TLM path.
+  std::unique_ptr<RtlCameraPpi> rtl_camera;
   // The PPI's source on the shared peripheral error input (UARTs 5/6, EMAC 4).
   static constexpr unsigned kPpiErrorIrqSource = 3;
   Emac emac;
@@ -111,7 +115,8 @@ class Bf537Module : public sc_core::sc_module {
 
  private:
   Property<bool> boot_preset_;
-  Property<std::string> camera_sensor_, camera_source_;
+  Property<std::string> camera_sensor_, camera_source_, camera_model_, camera_vcd_;
+  Property<sc_core::sc_time> camera_vcd_from_, camera_vcd_until_;
   PpiDmaPort ppi_dma_{dma};
   void wire_camera();
   EmacDmaPort emac_dma_{dma};

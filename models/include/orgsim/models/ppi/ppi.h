@@ -37,6 +37,20 @@ class Ppi : public Peripheral, public VideoSink {
   sc_core::sc_time last_sample_time() const { return last_sample_; }
   void reset() override;
 
+  // For a pin-level receive front end (models/rtl/) in place of
+  // video_frame/video_line: the registers it works from, the core's local
+  // time of the write that set PORT_EN, and its output: data to the DMA
+  // channel (OVR when the channel does not take all of it; returns what it
+  // took), status bits, captured lines.
+  uint16_t control() const { return uint16_t(control_->get()); }
+  uint16_t count() const { return uint16_t(count_->get()); }
+  uint16_t delay() const { return uint16_t(delay_->get()); }
+  uint16_t frame() const { return uint16_t(frame_->get()); }
+  sc_core::sc_time enabled_at() const { return enabled_at_; }
+  uint32_t deliver(const uint8_t* data, uint32_t len, const sc_core::sc_time& at);
+  void raise_status(uint16_t bits) { raise(bits); }
+  void count_line() { ++lines_captured_; }
+
  private:
   enum class Mode { Off, OneSync, ExternalSyncs, Itu656Active, NotModelled };
   Mode mode() const;
