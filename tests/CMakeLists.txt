@@ -28,6 +28,22 @@ if(ORGSIM_WITH_SYSTEMC)
       ENVIRONMENT ORGSIM_RTL_COVERAGE=${CMAKE_CURRENT_BINARY_DIR}/rtl_${block}.coverage.dat
       FIXTURES_SETUP rtl_coverage_data)
   endforeach()
+  # The capture example through the TLM and the RTL camera path, for every
+  # output size and both sync polarities (docs/rtl.md "Equivalence").
+  add_executable(rtl_camera_equivalence rtl/test_camera_equivalence.cc)
+  target_link_libraries(rtl_camera_equivalence PRIVATE orgsim_models GTest::gtest)
+  set(ORGSIM_RTL_PICTURE ${ORGSIM_OPENCV_DATA}/baboon.jpg)
+  if(ORGSIM_CROSS AND EXISTS ${ORGSIM_RTL_PICTURE})
+    foreach(size vga qvga qqvga)
+      foreach(sync high low)
+        add_test(NAME rtl_camera_equivalence_${size}_${sync}
+          COMMAND rtl_camera_equivalence ${ORGSIM_BFIN_DIR}/firmware/camera_capture.elf
+                  ${ORGSIM_RTL_PICTURE} ${size} ${sync})
+        set_tests_properties(rtl_camera_equivalence_${size}_${sync} PROPERTIES TIMEOUT 300
+                             ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+      endforeach()
+    endforeach()
+  endif()
   # verilator --lint-only -Wall of every block and of the top (no waivers
   # beyond the `unused_ok` wires naming the bits a block does not use).
   foreach(lint
