@@ -91,6 +91,15 @@ if(ORGSIM_CROSS)
               --json ${CMAKE_BINARY_DIR}/bench-iss.json
       USES_TERMINAL VERBATIM)
     add_dependencies(bench_iss orgsim-run bfin)
+    # RTL camera path against the TLM path (docs/rtl.md "Speed"): not a test.
+    if(ORGSIM_WITH_SYSTEMC)
+      add_custom_target(bench_rtl_camera
+        COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bench-rtl-camera
+                --build-dir ${CMAKE_BINARY_DIR} --reps ${ORGSIM_BENCH_REPS}
+                --json ${CMAKE_BINARY_DIR}/bench-rtl-camera.json
+        USES_TERMINAL VERBATIM)
+      add_dependencies(bench_rtl_camera orgsim bfin)
+    endif()
     # Platform overhead against the ISS alone (docs/performance.md,
     # "Platform"): `ninja bench_platform`. Not part of `all`, not a test.
     add_custom_target(bench_platform

@@ -52,6 +52,9 @@ endforeach()
 # (firmware/organism, docs/firmware.md "Organism protocol").
 add_subdirectory(organism)
 orgsim_bare_app(organism_node.elf apps/organism_node/organism_node.c)
+# The load of the RTL camera speed measurement (docs/rtl.md).
+orgsim_bare_app(camera_bench.elf apps/camera_bench/camera_bench.c)
+target_link_libraries(camera_bench.elf PRIVATE orgsim_vision)
 target_link_libraries(organism_node.elf PRIVATE orgsim_organism)
 # rt_hello again with SDRAM write-through in the data cache (runtime.ld's
 # __rt_dcache_policy switch).

@@ -11,8 +11,10 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "verilator_coverage --write failed")
 endif()
 file(REMOVE_RECURSE ${DIR}/rtl_coverage_annotated)
+# The data names the sources relative to rtl/.
 execute_process(COMMAND ${COVERAGE} --annotate ${DIR}/rtl_coverage_annotated --annotate-min 1
                         ${DIR}/rtl_coverage.dat
+                WORKING_DIRECTORY ${SRC}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
