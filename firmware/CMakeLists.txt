@@ -52,6 +52,9 @@ endforeach()
 # (firmware/organism, docs/firmware.md "Organism protocol").
 add_subdirectory(organism)
 orgsim_bare_app(organism_node.elf apps/organism_node/organism_node.c)
+# The load of the RTL camera speed measurement (docs/rtl.md).
+orgsim_bare_app(camera_bench.elf apps/camera_bench/camera_bench.c)
+target_link_libraries(camera_bench.elf PRIVATE orgsim_vision)
 target_link_libraries(organism_node.elf PRIVATE orgsim_organism)
 
 # The vision bench's kernels on two frames captured from the OV7670 model
