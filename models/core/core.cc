@@ -10,6 +10,21 @@ namespace orgsim::models {
 
 using isa::StopReason;
 
+const char* stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::None: return "running";
+    case StopReason::Exited: return "exited";
+    case StopReason::InsnLimit: return "instruction limit";
+    case StopReason::Fault: return "fault";
+    case StopReason::Breakpoint: return "breakpoint";
+    case StopReason::Idle: return "idle";
+    case StopReason::HostRequest: return "host request";
+    case StopReason::Killed: return "killed";
+    case StopReason::CycleLimit: return "cycle limit";
+  }
+  return "?";
+}
+
 Core::Core(sc_core::sc_module_name name, Clocks& clocks)
     : sc_module(name),
       socket("socket"),

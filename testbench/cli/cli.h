@@ -51,6 +51,17 @@ bool read_whole_file(const std::string& path, std::string* text);
 // 1234567 -> "1,234,567".
 std::string with_commas(uint64_t v);
 
+// One argument of a subcommand's options: "--name VALUE" or "--name=VALUE".
+struct Option {
+  std::string name;   // "--until"
+  std::string value;  // set by value() or inline
+  bool inline_value = false;
+};
+Option split_option(const std::string& arg);
+// The option's value: the inline one, or the next argument (advancing *k);
+// false, with "CMD: --name needs a value", when there is none.
+bool option_value(const char* cmd, Option& option, int argc, char** argv, int* k);
+
 // Subcommands, each given the arguments after its name.
 int cmd_bench(int argc, char** argv);         // bench_vision.cc
 int cmd_bench_vision(int argc, char** argv);  // bench_vision.cc

@@ -106,4 +106,26 @@ bool read_whole_file(const std::string& path, std::string* text) {
   return true;
 }
 
+Option split_option(const std::string& arg) {
+  Option o;
+  o.name = arg;
+  const size_t eq = arg.find('=');
+  if (arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+    o.name = arg.substr(0, eq);
+    o.value = arg.substr(eq + 1);
+    o.inline_value = true;
+  }
+  return o;
+}
+
+bool option_value(const char* cmd, Option& option, int argc, char** argv, int* k) {
+  if (option.inline_value) return true;
+  if (*k + 1 >= argc) {
+    std::fprintf(stderr, "%s: %s needs a value\n", cmd, option.name.c_str());
+    return false;
+  }
+  option.value = argv[++*k];
+  return true;
+}
+
 }  // namespace orgsim::cli

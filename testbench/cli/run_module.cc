@@ -22,6 +22,7 @@
 #include "orgsim/models/gdb/gdb_server.h"
 #include "orgsim/models/module/bf537_module.h"
 #include "orgsim/models/profile/profiler.h"
+#include "orgsim/testbench/trace_writer.h"
 
 namespace orgsim::cli {
 namespace {
@@ -82,22 +83,10 @@ bool parse(int argc, char** argv, RunOptions* o) {
       for (++k; k < argc; ++k) o->program_args.emplace_back(argv[k]);
       break;
     }
-    std::string value;
-    const size_t eq = a.find('=');
-    const bool inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (inline_value) {
-      value = a.substr(eq + 1);
-      a = a.substr(0, eq);
-    }
-    auto need = [&]() {
-      if (inline_value) return true;
-      if (k + 1 >= argc) {
-        std::fprintf(stderr, "orgsim run: %s needs a value\n", a.c_str());
-        return false;
-      }
-      value = argv[++k];
-      return true;
-    };
+    Option option = split_option(a);
+    a = option.name;
+    std::string& value = option.value;
+    auto need = [&]() { return option_value("orgsim run", option, argc, argv, &k); };
     if (a == "--firmware") {
       if (!need()) return false;
       o->firmware = value;
@@ -195,38 +184,6 @@ bool parse(int argc, char** argv, RunOptions* o) {
     return false;
   }
   return true;
-}
-
-std::string json_escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      r += '\\';
-      r += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      r += b;
-    } else {
-      r += c;
-    }
-  }
-  return r;
-}
-
-const char* stop_name(isa::StopReason r) {
-  switch (r) {
-    case isa::StopReason::None: return "running";
-    case isa::StopReason::Exited: return "exited";
-    case isa::StopReason::InsnLimit: return "instruction limit";
-    case isa::StopReason::Fault: return "fault";
-    case isa::StopReason::Breakpoint: return "breakpoint";
-    case isa::StopReason::Idle: return "idle";
-    case isa::StopReason::HostRequest: return "host request";
-    case isa::StopReason::Killed: return "killed";
-    case isa::StopReason::CycleLimit: return "cycle limit";
-  }
-  return "?";
 }
 
 }  // namespace
@@ -407,7 +364,7 @@ int cmd_run_module(int argc, char** argv) {
     end = "error";
   } else if (module->core.finished()) {
     const isa::StopReason r = module->core.stop_reason();
-    end = stop_name(r);
+    end = models::stop_reason_name(r);
     switch (r) {
       case isa::StopReason::Exited: status = module->core.exit_code() & 0xFF; break;
       case isa::StopReason::Killed:
@@ -419,7 +376,7 @@ int cmd_run_module(int argc, char** argv) {
         status = isa::fault_exit_code(cpu.fault_excause());
         break;
       default:
-        report_fault(stop_name(r), cpu.pc());
+        report_fault(models::stop_reason_name(r), cpu.pc());
         status = isa::kExitTrap;
         break;
     }
@@ -442,17 +399,18 @@ int cmd_run_module(int argc, char** argv) {
       std::fclose(f);
     }
     if (std::FILE* f = std::fopen((opt.out_dir + "/summary.json").c_str(), "w")) {
-      std::fprintf(f,
-                   "{\n  \"firmware\": \"%s\",\n  \"end\": \"%s\",\n  \"exit_status\": %d,\n"
-                   "  \"simulated_seconds\": %.9f,\n  \"wall_seconds\": %.3f,\n"
-                   "  \"instructions\": %" PRIu64 ",\n  \"cycles\": %" PRIu64
-                   ",\n  \"busy_cycles\": %" PRIu64 ",\n  \"idle_cycles\": %" PRIu64
-                   ",\n  \"processor_usage_percent\": %.3f,\n  \"cclk_hz\": %.0f,\n"
-                   "  \"sclk_hz\": %.0f,\n  \"markers\": %zu\n}\n",
-                   json_escape(opt.boot.empty() ? opt.firmware : opt.boot).c_str(), end.c_str(),
-                   status, sim_s, wall, cpu.stats().instructions, cpu.stats().cycles,
-                   usage.busy_cycles, usage.idle_cycles, usage_pct, module->clocks.cclk_hz(),
-                   module->clocks.sclk_hz(), module->simctl.markers().size());
+      std::fprintf(
+          f,
+          "{\n  \"firmware\": \"%s\",\n  \"end\": \"%s\",\n  \"exit_status\": %d,\n"
+          "  \"simulated_seconds\": %.9f,\n  \"wall_seconds\": %.3f,\n"
+          "  \"instructions\": %" PRIu64 ",\n  \"cycles\": %" PRIu64
+          ",\n  \"busy_cycles\": %" PRIu64 ",\n  \"idle_cycles\": %" PRIu64
+          ",\n  \"processor_usage_percent\": %.3f,\n  \"cclk_hz\": %.0f,\n"
+          "  \"sclk_hz\": %.0f,\n  \"markers\": %zu\n}\n",
+          testbench::TraceWriter::escape(opt.boot.empty() ? opt.firmware : opt.boot).c_str(),
+          end.c_str(), status, sim_s, wall, cpu.stats().instructions, cpu.stats().cycles,
+          usage.busy_cycles, usage.idle_cycles, usage_pct, module->clocks.cclk_hz(),
+          module->clocks.sclk_hz(), module->simctl.markers().size());
       std::fclose(f);
     }
   }

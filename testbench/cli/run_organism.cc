@@ -208,22 +208,10 @@ int cmd_run_organism(int argc, char** argv) {
   options.firmware_dirs.push_back(std::string(ORGSIM_DEFAULT_BFIN_DIR) + "/firmware");
   for (int k = 0; k < argc; ++k) {
     std::string a = argv[k];
-    std::string value;
-    const size_t eq = a.find('=');
-    const bool inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (inline_value) {
-      value = a.substr(eq + 1);
-      a = a.substr(0, eq);
-    }
-    auto need = [&]() {
-      if (inline_value) return true;
-      if (k + 1 >= argc) {
-        std::fprintf(stderr, "orgsim run: %s needs a value\n", a.c_str());
-        return false;
-      }
-      value = argv[++k];
-      return true;
-    };
+    Option option = split_option(a);
+    a = option.name;
+    std::string& value = option.value;
+    auto need = [&]() { return option_value("orgsim run", option, argc, argv, &k); };
     if (a == "--until") {
       if (!need()) return isa::kExitUsage;
       options.overrides.emplace_back("organism.until", value);

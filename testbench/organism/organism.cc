@@ -28,21 +28,6 @@ constexpr int kCoreTid = 1, kMarkerTid = 2, kEthernetTid = 3;
 // Stop flags every rank contributes at each window (OR-combined).
 constexpr uint32_t kFlagFault = 1, kFlagInterrupted = 2, kFlagRunning = 4, kFlagActivity = 8;
 
-const char* stop_name(isa::StopReason r) {
-  switch (r) {
-    case isa::StopReason::None: return "running";
-    case isa::StopReason::Exited: return "exited";
-    case isa::StopReason::InsnLimit: return "instruction limit";
-    case isa::StopReason::Fault: return "fault";
-    case isa::StopReason::Breakpoint: return "breakpoint";
-    case isa::StopReason::Idle: return "idle";
-    case isa::StopReason::HostRequest: return "host request";
-    case isa::StopReason::Killed: return "killed";
-    case isa::StopReason::CycleLimit: return "cycle limit";
-  }
-  return "?";
-}
-
 std::vector<std::string> split_words(const std::string& s) {
   std::vector<std::string> words;
   std::istringstream in(s);
@@ -439,7 +424,7 @@ void Organism::wire_observers(Module& m) {
     models::Core& core = m.model->core;
     isa::Cpu& cpu = core.cpu();
     const isa::StopReason r = core.stop_reason();
-    m.end = stop_name(r);
+    m.end = models::stop_reason_name(r);
     if (config_.outputs.trace && config_.outputs.busy_spans) {
       trace_.span(int(m.config->id), kCoreTid, "busy", m.busy_since, sc_core::sc_time_stamp());
     }
@@ -461,7 +446,7 @@ void Organism::wire_observers(Module& m) {
                   m.config->id, m.config->firmware.c_str(),
                   (r == isa::StopReason::Fault || r == isa::StopReason::Killed)
                       ? cpu.stop_message().c_str()
-                      : stop_name(r),
+                      : models::stop_reason_name(r),
                   pc, where.empty() ? "" : " <", where.c_str(), where.empty() ? "" : ">",
                   sc_core::sc_time_stamp().to_seconds());
     m.fault_report =

@@ -28,6 +28,9 @@ namespace orgsim::models {
 
 class Sic;
 
+// "exited", "fault", "cycle limit", ...: how a program stopped, for reports.
+const char* stop_reason_name(isa::StopReason r);
+
 // Busy and idle core cycles, for processor usage.
 struct CoreUsage {
   uint64_t busy_cycles = 0;
