@@ -7,6 +7,7 @@ add_library(orgsim_isa STATIC
   src/elf.cc
   src/syscalls.cc
   src/semantics_table.cc
+  src/fast_forms.cc
   src/sem_control.cc
   src/sem_alu16.cc
   src/sem_loadstore.cc

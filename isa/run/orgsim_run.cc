@@ -4,7 +4,8 @@
 //   orgsim-run [--environment virtual|operating] [--model bf537]
 //              [--sandbox DIR] [--trace FILE] [--max-insns N]
 //              [--timing on|off] [--stats] [--cpu-mhz MHZ]
-//              [--caches auto|mmr|all|off] prog.elf [args...]
+//              [--caches auto|mmr|all|off] [--engine fast|reference]
+//              prog.elf [args...]
 //
 // --timing on (the default) runs the cycle model (docs/timing.md); off counts
 // one cycle per bundle and runs faster. --stats prints the run's statistics
@@ -13,6 +14,9 @@
 // and the CPLBs say), all (both caches on over all external memory,
 // write-back), off; auto (the default) is all in the virtual environment,
 // whose programs cannot set the caches up, and mmr in the operating one.
+// --engine picks the executor: fast (the default) or reference, the
+// group-routine path the fast one is checked against; both give the same
+// output, exit status, cycle counts and --stats (docs/performance.md).
 //
 // The program's stdout/stderr are the simulator's; its exit status is the
 // simulator's. Runs that end otherwise report on stderr and exit with:
@@ -56,6 +60,7 @@ struct Options {
   std::string trace;
   uint64_t max_insns = 0;  // 0: no limit
   bool timing = true;
+  Engine engine = Engine::Fast;
   bool stats = false;
   bool caches_auto = true;
   CacheMode caches = CacheMode::FromMmrs;
@@ -68,7 +73,7 @@ void usage(std::FILE* out) {
                "usage: orgsim-run [--environment virtual|operating] [--model bf537]\n"
                "                  [--sandbox DIR] [--trace FILE] [--max-insns N]\n"
                "                  [--timing on|off] [--stats] [--cpu-mhz MHZ]\n"
-               "                  [--caches auto|mmr|all|off]\n"
+               "                  [--caches auto|mmr|all|off] [--engine fast|reference]\n"
                "                  prog.elf [args...]\n");
 }
 
@@ -139,6 +144,14 @@ bool parse_args(int argc, char** argv, Options* o) {
         return false;
       }
       o->timing = value == "on";
+    } else if (a == "--engine") {
+      if (!need()) return false;
+      if (value != "fast" && value != "reference") {
+        std::fprintf(stderr, "orgsim-run: --engine takes fast or reference, not '%s'\n",
+                     value.c_str());
+        return false;
+      }
+      o->engine = value == "fast" ? Engine::Fast : Engine::Reference;
     } else if (a == "--caches") {
       if (!need()) return false;
       o->caches_auto = value == "auto";
@@ -299,6 +312,7 @@ int main(int argc, char** argv) {
   cpu.set_environment(opt.env);
   cpu.reset(image.entry);
   cpu.enable_timing(opt.timing);
+  cpu.set_engine(opt.engine);
   {
     // The BF537-STAMP EBIU set-up, with SDRAM as large as the map above.
     ExtMemoryConfig ext = bf537_stamp_ext_memory_config();

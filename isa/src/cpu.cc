@@ -905,6 +905,8 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
 namespace {
 void slot_illegal_combination(Cpu& cpu, const Insn&) { cpu.illegal_combination(); }
 void slot_undefined(Cpu& cpu, const Insn&) { cpu.illegal_instruction(); }
+void fast_illegal_combination(Cpu& cpu, const FastInsn&) { cpu.illegal_combination(); }
+void fast_undefined(Cpu& cpu, const FastInsn&) { cpu.illegal_instruction(); }
 }  // namespace
 
 static_assert(Cpu::kImemControlIndex == kImemControl && Cpu::kEnIcplb == kEnCplb);
@@ -951,12 +953,15 @@ Cpu::DecodedBundle& Cpu::decode_at(uint32_t pc) {
     if (b.parallel && k > 0 && (insn.iw0 & 0xC000) == 0xC000) {
       // Past the first slot only 16-bit instructions may issue.
       d.fn[k] = slot_illegal_combination;
+      d.x[k] = FastInsn{fast_illegal_combination, insn};
     } else if (insn.group == Group::Illegal && insn.len == 2) {
       // An unallocated 16-bit encoding in a bundle is reported as a bad
       // combination; an unallocated 32-bit one is always undefined.
       d.fn[k] = b.parallel ? slot_illegal_combination : slot_undefined;
+      d.x[k] = FastInsn{b.parallel ? fast_illegal_combination : fast_undefined, insn};
     } else {
       d.fn[k] = kSemantics[unsigned(insn.group)];
+      d.x[k] = select_fast(insn, b.parallel, k, pc);
     }
   }
   d.timing = bundle_timing(b);
@@ -1016,7 +1021,7 @@ void Cpu::finish_bundle(uint32_t pc, uint8_t len) {
   s.pc = next;
 }
 
-template <bool kSingleStep>
+template <bool kSingleStep, bool kFast>
 void Cpu::run_bundle() {
   const uint32_t pc = s.pc;
   bundle_pc_ = pc;
@@ -1026,8 +1031,13 @@ void Cpu::run_bundle() {
   service_excause_ = -1;
   idle_cycles_ = 0;
   access_count_ = 0;
-  execute(d);
-  commit();
+  if constexpr (kFast) {
+    execute_fast(d);
+    if (pending_count_) commit();
+  } else {
+    execute(d);
+    commit();
+  }
   if (timing_on_) {
     if (mmu_dirty_) {
       timing_.configure_from_mmu(mmu);
@@ -1087,10 +1097,11 @@ StopReason Cpu::step() {
     if (s.idle) return StopReason::Idle;
     // Hardware single step traps after each instruction below EVX.
     const int level = current_ivg();
-    if (operating() && (s.syscfg & SYSCFG_SSSTEP) && (level < 0 || level > 3)) {
-      run_bundle<true>();
+    const bool single_step = operating() && (s.syscfg & SYSCFG_SSSTEP) && (level < 0 || level > 3);
+    if (engine_ == Engine::Fast) {
+      single_step ? run_bundle<true, true>() : run_bundle<false, true>();
     } else {
-      run_bundle<false>();
+      single_step ? run_bundle<true, false>() : run_bundle<false, false>();
     }
   } catch (const CpuTrap& trap) {
     return trap_taken(trap, bundle_pc_);
@@ -1106,6 +1117,14 @@ StopReason Cpu::run(uint64_t max_bundles) { return run_until(UINT64_MAX, max_bun
 
 StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
   cycle_limit_ = cycle_limit;
+  const StopReason result =
+      engine_ == Engine::Fast ? run_loop<true>(max_bundles) : run_loop<false>(max_bundles);
+  cycle_limit_ = UINT64_MAX;
+  return result;
+}
+
+template <bool kFast>
+StopReason Cpu::run_loop(uint64_t max_bundles) {
   uint64_t n = 0;
   StopReason result = StopReason::InsnLimit;
   while (n < max_bundles) {
@@ -1126,7 +1145,7 @@ StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
     // block is set up once for many bundles.
     try {
       do {
-        run_bundle<false>();
+        run_bundle<false, kFast>();
         ++n;
       } while (n < max_bundles && !needs_slow_step());
     } catch (const CpuTrap& trap) {
@@ -1144,7 +1163,6 @@ StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
       break;
     }
   }
-  cycle_limit_ = UINT64_MAX;
   return result;
 }
 

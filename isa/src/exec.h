@@ -30,4 +30,12 @@ ORGSIM_ISA_GROUPS(ORGSIM_ISA_DECLARE)
 // Indexed by Group.
 extern const SemanticFn kSemantics[unsigned(Group::Count)];
 
+// The group routines behind the fast engine's handler type, indexed by Group.
+extern const FastFn kGroupFallback[unsigned(Group::Count)];
+
+// The fast engine's slot at pc (fast_forms.cc): a handler of the form with
+// its operands when the form has one and is legal in this slot of the
+// bundle, else the group routine behind a direct call.
+FastInsn select_fast(const Insn& insn, bool parallel, unsigned slot, uint32_t pc);
+
 }  // namespace orgsim::isa

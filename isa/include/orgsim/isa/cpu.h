@@ -57,6 +57,24 @@ struct CpuStop {
 
 class Cpu;
 
+// Which executor runs the decoded bundles (docs/performance.md). Both give
+// bit-identical results: Fast runs per-form handlers chosen at decode time
+// with their operands extracted and writes registers directly when a bundle
+// has one slot; Reference runs one routine per encoding group through the
+// bundle-end write queue, and is kept to check the fast one against.
+enum class Engine : uint8_t { Fast, Reference };
+
+struct FastInsn;
+using FastFn = void (*)(Cpu& cpu, const FastInsn& x);
+// One slot as the fast engine runs it: the handler of its instruction form
+// and the form's operands, both fixed when the bundle is decoded.
+struct FastInsn {
+  FastFn fn = nullptr;
+  Insn insn;                           // for forms that run their group routine
+  uint8_t a = 0, b = 0, c = 0, d = 0;  // register numbers and options (per form)
+  uint32_t imm = 0;                    // immediate, offset or branch target
+};
+
 // Host services a core needs; plain function pointers keep the hot path free
 // of virtual calls. Unset entries fall back to the defaults in cpu.cc.
 struct CpuHooks {
@@ -100,6 +118,10 @@ class Cpu {
   // Architectural reset: registers cleared, PC = entry, SYSCFG = 0x30, and
   // in the operating environment IPEND = RST | global disable.
   void reset(uint32_t entry);
+
+  // The executor (Fast by default); switching keeps every decoded bundle.
+  void set_engine(Engine e) { engine_ = e; }
+  Engine engine() const { return engine_; }
 
   // Executes until a stop or until `max_bundles` bundles have issued.
   StopReason run(uint64_t max_bundles);
@@ -171,6 +193,29 @@ class Cpu {
   void set_mreg(unsigned n, uint32_t v) { queue(&s.m[n & 3], v); }
   void set_breg(unsigned n, uint32_t v) { queue(&s.b[n & 3], v); }
   void set_lreg(unsigned n, uint32_t v) { queue(&s.l[n & 3], v); }
+  // The fast engine's register write: straight into the register when the
+  // bundle has a single slot (its handler reads all operands first, so no
+  // one can see the new value early), through the bundle-end queue when
+  // slot-mates must still read the old one.
+  template <bool kDirect>
+  void write_reg(uint32_t& where, uint32_t v) {
+    if constexpr (kDirect) {
+      where = v;
+    } else {
+      queue(&where, v);
+    }
+  }
+  template <bool kDirect>
+  void write_dreg_half(unsigned n, bool high, uint16_t v) {
+    if constexpr (kDirect) {
+      uint32_t& r = s.dpreg[n & 7];
+      r = high ? (r & 0xFFFFu) | uint32_t(v) << 16 : (r & 0xFFFF0000u) | v;
+    } else if (high) {
+      set_dreg_hi(n, v);
+    } else {
+      set_dreg_lo(n, v);
+    }
+  }
   // Any register, incl. system ones. ASTAT is written at once; writes to
   // SEQSTAT are ignored, to LT clear bit 0, to CYCLES2 go to its shadow.
   void set_reg(unsigned allreg, uint32_t v);
@@ -320,7 +365,8 @@ class Cpu {
     uint32_t key;
     uint32_t page_gen;     // of its page when it was decoded
     uint64_t writes_seen;  // Memory::code_writes() when it was last validated
-    SlotFn fn[3] = {};
+    SlotFn fn[3] = {};     // reference engine
+    FastInsn x[3];         // fast engine
     Bundle bundle;
     BundleTiming timing;
   };
@@ -339,9 +385,25 @@ class Cpu {
     return env_ == Environment::Operating && (mmu[kImemControlIndex] & kEnIcplb);
   }
   void execute(const DecodedBundle& d);
+  void execute_fast(const DecodedBundle& d) {
+    const Bundle& b = d.bundle;
+    parallel_ = b.parallel;
+    cur_len_ = b.len;
+    disalign_ = false;
+    slot_ = 0;
+    cur_insn_ = &d.x[0].insn;
+    d.x[0].fn(*this, d.x[0]);
+    for (unsigned k = 1; k < b.count; ++k) {
+      slot_ = k;
+      cur_insn_ = &d.x[k].insn;
+      d.x[k].fn(*this, d.x[k]);
+    }
+  }
   // Fetch, execute and retire one bundle (no event is taken here).
-  template <bool kSingleStep>
+  template <bool kSingleStep, bool kFast>
   void run_bundle();
+  template <bool kFast>
+  StopReason run_loop(uint64_t max_bundles);
   bool needs_slow_step() const {
     return stop_requested_ || s.idle || ilat || (s.syscfg & SYSCFG_SSSTEP) ||
            stats_.cycles >= cycle_limit_;
@@ -387,6 +449,7 @@ class Cpu {
   CpuHooks hooks_;
   CpuStats stats_;
   Environment env_ = Environment::Virtual;
+  Engine engine_ = Engine::Fast;
   PendingWrite pending_[32];
   unsigned pending_count_ = 0;
   uint32_t next_pc_ = 0;
