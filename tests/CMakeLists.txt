@@ -81,6 +81,44 @@ add_subdirectory(diff)
 # Calibration benchmarks of the cycle model (tests/timing, docs/timing.md).
 add_subdirectory(timing)
 
+# The ISS's two execution engines on whole programs (docs/performance.md,
+# "Fast engine"): every firmware/bench workload with the cycle model on and
+# off, the vision benchmark and a SURF ladder step as `orgsim trace` runs
+# them, each under --engine reference and --engine fast with identical
+# stdout, exit status and --stats.
+if(ORGSIM_CROSS AND Python3_FOUND)
+  function(orgsim_engines_agree name)
+    add_test(NAME isa_engines_agree_${name}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/isa/engines/engines_agree.py
+              $<TARGET_FILE:orgsim-run> ${ARGN})
+    set_tests_properties(isa_engines_agree_${name} PROPERTIES TIMEOUT 1800)
+  endfunction()
+  foreach(workload control dsp image softfloat)
+    foreach(timing on off)
+      orgsim_engines_agree(bench_${workload}_timing_${timing} --timing ${timing}
+        -- ${ORGSIM_BFIN_DIR}/firmware/bench/bench_${workload}.elf)
+    endforeach()
+  endforeach()
+  set(operating --environment operating --caches all --cpu-mhz 500)
+  orgsim_engines_agree(vision_bench ${operating} --timing on
+    -- ${ORGSIM_BFIN_DIR}/firmware/vision_bench.elf kernels=all sizes=160x120
+       placements=sdram,l1 hs_iterations=10)
+  foreach(timing on off)
+    orgsim_engines_agree(surf_ladder_step5_timing_${timing} ${operating} --timing ${timing}
+      -- ${ORGSIM_BFIN_DIR}/firmware/surf_ladder/surf_ladder_step5.elf)
+  endforeach()
+endif()
+
+# Random code under both engines, compared state for state (docs/fuzzing.md,
+# "Engines compared"); the fuzz harness's memory map, without libFuzzer.
+add_library(orgsim_engine_diff STATIC fuzz/fuzz_harness.cc fuzz/engine_diff.cc)
+target_include_directories(orgsim_engine_diff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_link_libraries(orgsim_engine_diff PUBLIC orgsim_isa)
+add_executable(isa_engines_random fuzz/engines_random.cc)
+target_link_libraries(isa_engines_random PRIVATE orgsim_engine_diff)
+add_test(NAME isa_engines_random COMMAND isa_engines_random --programs 3000)
+set_tests_properties(isa_engines_random PROPERTIES TIMEOUT 900)
+
 # Bad-input handling of orgsim-run (tests/robustness) and, with
 # ORGSIM_FUZZ=ON (clang), the libFuzzer targets and their smoke runs.
 add_subdirectory(robustness)
