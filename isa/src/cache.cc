@@ -97,6 +97,7 @@ CacheResult SetAssocCache::allocate(uint32_t addr, bool prio) {
   l.prio = prio;
   touch(l);
   r.fill = true;
+  r.resident = true;
   ++stats_.fills;
   return r;
 }
@@ -111,6 +112,8 @@ CacheResult SetAssocCache::read(uint32_t addr, bool lru_priority) {
     touch(l);
     CacheResult r;
     r.hit = true;
+    r.resident = true;
+    r.dirty = l.dirty;
     return r;
   }
   ++stats_.misses;
@@ -139,6 +142,8 @@ CacheResult SetAssocCache::write(uint32_t addr, bool write_back_policy, bool all
     } else {
       r.mem_write = true;
     }
+    r.resident = true;
+    r.dirty = l.dirty;
   } else {
     r.mem_write = true;
   }

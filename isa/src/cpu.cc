@@ -1073,6 +1073,58 @@ void Cpu::run_bundle() {
   if (timer_running_) tick_timer(cycle_delay);
 }
 
+template <bool kTiming>
+[[gnu::always_inline]] inline void Cpu::run_fast_bundle() {
+  const uint32_t pc = s.pc;
+  bundle_pc_ = pc;
+  if (pc & 1) [[unlikely]]
+    raise_exception(EXC_INSN_MISALIGNED);
+  const DecodedBundle& d = lookup(pc);
+  branched_ = false;
+  service_excause_ = -1;
+  idle_cycles_ = 0;
+  access_count_ = 0;
+  execute_fast(d);
+  if (pending_count_) commit();
+  const uint8_t len = d.bundle.len;
+  uint32_t delay = 1;
+  if constexpr (kTiming) {
+    if (mmu_dirty_) [[unlikely]] {
+      timing_.configure_from_mmu(mmu);
+      mmu_dirty_ = false;
+    }
+    delay = timing_.retire(d.timing, pc, len, branched_, accesses_, access_count_);
+    if (idle_cycles_) [[unlikely]]
+      timing_.charge(Stall::Idle, idle_cycles_);
+  }
+  delay += idle_cycles_ + event_cycles_;
+  cycle_delay = delay;
+  event_cycles_ = 0;
+  ++stats_.bundles;
+  stats_.instructions += d.bundle.count;
+  stats_.cycles += delay;
+  if (s.syscfg & SYSCFG_CCEN) s.cycles += delay;
+  if (pc != s.lb[0] && pc != s.lb[1]) [[likely]] {
+    s.pc = branched_ ? next_pc_ : pc + len;
+  } else {
+    finish_bundle(pc, len);
+  }
+  if (service_excause_ >= 0) [[unlikely]] {
+    const uint32_t after = s.pc;
+    s.pc = pc;
+    take_exception(uint8_t(service_excause_), after);
+  }
+  if (timer_running_) tick_timer(delay);
+}
+
+template <bool kTiming>
+void Cpu::run_fast_bundles(uint64_t& n, uint64_t max_bundles) {
+  do {
+    run_fast_bundle<kTiming>();
+    ++n;
+  } while (n < max_bundles && !needs_slow_step_fast());
+}
+
 StopReason Cpu::trap_taken(const CpuTrap& trap, uint32_t pc) {
   pending_count_ = 0;
   try {
@@ -1144,10 +1196,18 @@ StopReason Cpu::run_loop(uint64_t max_bundles) {
     // The fast path: events, idle and single step need step(); the try
     // block is set up once for many bundles.
     try {
-      do {
-        run_bundle<false, kFast>();
-        ++n;
-      } while (n < max_bundles && !needs_slow_step());
+      if constexpr (kFast) {
+        if (timing_on_) {
+          run_fast_bundles<true>(n, max_bundles);
+        } else {
+          run_fast_bundles<false>(n, max_bundles);
+        }
+      } else {
+        do {
+          run_bundle<false, kFast>();
+          ++n;
+        } while (n < max_bundles && !needs_slow_step());
+      }
     } catch (const CpuTrap& trap) {
       ++n;
       const StopReason r = trap_taken(trap, bundle_pc_);

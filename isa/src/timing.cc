@@ -213,8 +213,8 @@ uint32_t TimingModel::data_stall(const DataAccess& a) {
     }
     const CacheResult r =
         a.write ? cache.write(a.addr, p.write_back, p.allocate_on_write) : cache.read(a.addr);
-    last_dline_ = cache.contains(a.addr) ? line : kNoLine;
-    last_dline_dirty_ = last_dline_ != kNoLine && cache.is_dirty(a.addr);
+    last_dline_ = r.resident ? line : kNoLine;
+    last_dline_dirty_ = r.resident && r.dirty;
     uint32_t stall = 0;
     if (r.writeback) {
       // The victim leaves through the write buffer; the EBIU is busy with it.

@@ -26,6 +26,10 @@ struct CacheResult {
   bool mem_write = false;  // write only: the data also goes to the next level (write-through,
                            // or a write miss that does not allocate)
   uint32_t victim_line_addr = 0;  // valid when writeback is set
+  // After the access: whether the line is in the cache, and dirty (what
+  // contains() and is_dirty() would say, without looking it up again).
+  bool resident = false;
+  bool dirty = false;
 };
 
 struct CacheStats {

@@ -408,6 +408,19 @@ class Cpu {
     return stop_requested_ || s.idle || ilat || (s.syscfg & SYSCFG_SSSTEP) ||
            stats_.cycles >= cycle_limit_;
   }
+  // The same test with one branch for the four flags (the fast loop's).
+  bool needs_slow_step_fast() const {
+    return (uint32_t(stop_requested_) | uint32_t(s.idle) | ilat | (s.syscfg & SYSCFG_SSSTEP)) ||
+           stats_.cycles >= cycle_limit_;
+  }
+  // run_bundle<false, true>() for the fast loop: the same steps, inlined,
+  // with the cycle model's branch resolved at compile time.
+  template <bool kTiming>
+  void run_fast_bundle();
+  // Bundles until one needs step() (events, idle, single step, a stop
+  // request, the cycle limit) or n reaches max_bundles.
+  template <bool kTiming>
+  void run_fast_bundles(uint64_t& n, uint64_t max_bundles);
   StopReason trap_taken(const CpuTrap& trap, uint32_t pc);
   void account_bundle(const Bundle& b);
   struct FreeDeleter {
