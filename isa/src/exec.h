@@ -37,5 +37,9 @@ extern const FastFn kGroupFallback[unsigned(Group::Count)];
 // its operands when the form has one and is legal in this slot of the
 // bundle, else the group routine behind a direct call.
 FastInsn select_fast(const Insn& insn, bool parallel, unsigned slot, uint32_t pc);
+// The per-form handlers that live beside their group routine and share its
+// helpers (sem_dsp_shift.cc); nullptr when the form has none. direct: the
+// bundle has one slot.
+FastFn select_dsp32shiftimm_fast(const Insn& insn, bool direct, FastInsn& x);
 
 }  // namespace orgsim::isa

@@ -580,6 +580,7 @@ FastInsn select_fast(const Insn& insn, bool parallel, unsigned slot, uint32_t pc
   FastFn fn = parallel ? select_memory<false>(insn, parallel, slot, x)
                        : select_memory<true>(insn, parallel, slot, x);
   if (!fn && !parallel) fn = select_alone(insn, pc, x);
+  if (!fn && insn.group == Group::dsp32shiftimm) fn = select_dsp32shiftimm_fast(insn, !parallel, x);
   if (fn) {
     x.fn = fn;
   } else {

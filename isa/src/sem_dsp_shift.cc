@@ -560,7 +560,49 @@ ShiftFields shift_fields(const Insn& insn) {
           field(insn.iw1, 9, 3), field(insn.iw1, 3, 3),  field(insn.iw1, 0, 3)};
 }
 
+// The fast engine's form of shift32_imm (fast_forms.cc): a = Rd, b = Rs,
+// imm = the signed count the sop reads (immag for sop 1, newimmag else).
+template <bool kDirect, unsigned kSop>
+void fast_shift32_imm(Cpu& cpu, const FastInsn& x) {
+  Astat& a = cpu.s.astat;
+  const uint32_t v = cpu.s.dpreg[x.b];
+  const int count = int32_t(x.imm);
+  uint32_t r;
+  if constexpr (kSop == 0) {
+    r = uint32_t(count < 0 ? lshift(a, v, unsigned(-count), 32, false, true)
+                           : ashiftrt(a, v, unsigned(count), 32));
+  } else if constexpr (kSop == 1) {
+    r = uint32_t(count < 0 ? ashiftrt(a, v, unsigned(-count), 32)
+                           : lshift(a, v, unsigned(count), 32, true, true));
+  } else if constexpr (kSop == 2) {
+    r = uint32_t(count < 0 ? lshift(a, v, unsigned(-count), 32, false, true)
+                           : lshiftrt(a, v, unsigned(count), 32));
+  } else {
+    unsigned cc = a.cc;
+    r = uint32_t(rotate(v, count, 32, &cc));
+    if (count) a.cc = uint8_t(cc);
+  }
+  cpu.write_reg<kDirect>(cpu.s.dpreg[x.a], r);
+}
+
 }  // namespace
+
+FastFn select_dsp32shiftimm_fast(const Insn& insn, bool direct, FastInsn& x) {
+  const ShiftFields f = shift_fields(insn);
+  // exec_dsp32shiftimm's path to shift32_imm.
+  if (f.sopcde != 2 || f.HLs != 0) return nullptr;
+  const unsigned immag = field(insn.iw1, 3, 6);
+  const unsigned newimmag = (64 - immag) & 0x3F;
+  x.a = uint8_t(f.dst0);
+  x.b = uint8_t(f.src1);
+  x.imm = uint32_t(sext(f.sop & 1 ? immag : newimmag, 6));  // ROT (sop 3) reads immag too
+  static constexpr FastFn kDirectForms[4] = {fast_shift32_imm<true, 0>, fast_shift32_imm<true, 1>,
+                                             fast_shift32_imm<true, 2>, fast_shift32_imm<true, 3>};
+  static constexpr FastFn kQueuedForms[4] = {fast_shift32_imm<false, 0>, fast_shift32_imm<false, 1>,
+                                             fast_shift32_imm<false, 2>,
+                                             fast_shift32_imm<false, 3>};
+  return (direct ? kDirectForms : kQueuedForms)[f.sop];
+}
 
 void exec_dsp32shift(Cpu& cpu, const Insn& insn) { exec_shift(cpu, shift_fields(insn)); }
 

@@ -46,6 +46,10 @@ foreach(name ${ORGSIM_FUZZ_TARGETS})
   target_compile_options(${name} PRIVATE -O2)
   target_link_libraries(${name} PRIVATE orgsim_fuzz_harness)
 endforeach()
+# The two execution engines compared on the same code (engine_diff.h).
+add_executable(fuzz_engines fuzz_engines.cc engine_diff.cc)
+target_compile_options(fuzz_engines PRIVATE -O2)
+target_link_libraries(fuzz_engines PRIVATE orgsim_fuzz_harness)
 
 # Seed corpora, generated from the GNU sim test suite (assembled and linked
 # with the bfin-elf toolchain) plus a few built-in programs; never committed.
@@ -74,3 +78,8 @@ foreach(name ${ORGSIM_FUZZ_TARGETS})
             ${${name}_max_len})
   set_tests_properties(${name}_smoke PROPERTIES TIMEOUT 1800)
 endforeach()
+add_test(NAME fuzz_engines_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh $<TARGET_FILE:fuzz_engines>
+          ${ORGSIM_FUZZ_CORPUS}/execute ${CMAKE_CURRENT_BINARY_DIR}/smoke-engines 20000
+          ${fuzz_execute_max_len})
+set_tests_properties(fuzz_engines_smoke PROPERTIES TIMEOUT 1800)
