@@ -1,5 +1,6 @@
 #include "engine_diff.h"
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -136,7 +137,16 @@ Outcome run(Engine engine, Environment env, const uint16_t* words, unsigned n, u
       if (r.operating_only && !op) continue;
       const size_t at = o.memory.size();
       o.memory.resize(at + r.size);
-      mem.read_block(r.base, o.memory.data() + at, r.size);
+      // Page by page through the host pointers (read_block goes byte by
+      // byte, which made the copy most of an input's cost).
+      for (uint32_t off = 0; off < r.size; off += Memory::kPageSize) {
+        const uint32_t len = std::min<uint32_t>(Memory::kPageSize, r.size - off);
+        if (const uint8_t* p = mem.host_read_ptr(r.base + off)) {
+          std::memcpy(o.memory.data() + at + off, p, len);
+        } else {
+          mem.read_block(r.base + off, o.memory.data() + at + off, len);
+        }
+      }
     }
   }
   map.detach();
