@@ -248,6 +248,8 @@ def double_fault(t):
 def bad_command_line(t):
     t.run(["--max-insns", "lots", "x.elf"], EXIT_USAGE, [r"bad --max-insns 'lots'", r"^usage:"],
           report=False)
+    t.run(["--engine", "turbo", "x.elf"], EXIT_USAGE,
+          [r"--engine takes fast or reference, not 'turbo'", r"^usage:"], report=False)
 
 
 def run_cases(cases, names, make_runner, failure=None):
