@@ -45,11 +45,72 @@ void set_v(Cpu& cpu, bool v) {
   if (v) cpu.s.astat.vs = 1;
 }
 
+// The fast engine's dsp32mult (fast_forms.cc): a = Rd, b = Rs0, c = Rs1,
+// d = mmod | MM << 4, imm = h01 | h11 << 1 | h00 << 2 | h10 << 3. The checks
+// of exec_dsp32mult were made when it was chosen.
+template <bool kDirect, bool kPair, bool kW1, bool kW0>
+void fast_mult(Cpu& cpu, const FastInsn& x) {
+  const unsigned mmod = x.d & 15;
+  const bool mm = x.d >> 4;
+  const bool biased = cpu.s.astat.rnd_mod;
+  const uint32_t s0 = cpu.s.dpreg[x.b], s1 = cpu.s.dpreg[x.c];
+  bool v = false;
+  if constexpr (kW1) {
+    const mac::Product p = mac::multiply(half(s0, x.imm & 1), half(s1, x.imm & 2), mmod, mm);
+    const uint32_t res = mac::extract(p.value, mmod, mm, kPair, biased, v);
+    v |= p.saturated;
+    if constexpr (kPair) {
+      cpu.write_reg<kDirect>(cpu.s.dpreg[(x.a + 1) & 7], res);
+    } else {
+      cpu.write_dreg_half<kDirect>(x.a, true, uint16_t(res));
+    }
+  }
+  if constexpr (kW0) {
+    const mac::Product p = mac::multiply(half(s0, x.imm & 4), half(s1, x.imm & 8), mmod, false);
+    const uint32_t res = mac::extract(p.value, mmod, false, kPair, biased, v);
+    v |= p.saturated;
+    if constexpr (kPair) {
+      cpu.write_reg<kDirect>(cpu.s.dpreg[x.a], res);
+    } else {
+      cpu.write_dreg_half<kDirect>(x.a, false, uint16_t(res));
+    }
+  }
+  set_v(cpu, v);
+}
+
+template <bool kDirect, bool kPair>
+FastFn fast_mult_fn(bool w1, bool w0) {
+  return w1 ? (w0 ? fast_mult<kDirect, kPair, true, true> : fast_mult<kDirect, kPair, true, false>)
+            : fast_mult<kDirect, kPair, false, true>;
+}
+
 }  // namespace
+
+FastFn select_dsp32mult_fast(const Insn& insn, bool direct, FastInsn& x) {
+  const MacFields f(insn);
+  // exec_dsp32mult's checks: an encoding that fails one keeps the routine.
+  if (!f.w1 && !f.w0) return nullptr;
+  if (!mac::in_set(f.mmod, f.P ? kMultModesPair : kMultModesHalf)) return nullptr;
+  if (f.op1 != 0 || f.op0 != 0) return nullptr;
+  if (f.P && ((f.dst & 1) || !mac::pair_move_mode(f.mmod))) return nullptr;
+  if (!f.P && !mac::half_move_mode(f.mmod)) return nullptr;
+  x.a = uint8_t(f.dst);
+  x.b = uint8_t(f.src0);
+  x.c = uint8_t(f.src1);
+  x.d = uint8_t(f.mmod | f.MM << 4);
+  x.imm = f.h01 | f.h11 << 1 | f.h00 << 2 | f.h10 << 3;
+  if (direct)
+    return f.P ? fast_mult_fn<true, true>(f.w1, f.w0) : fast_mult_fn<true, false>(f.w1, f.w0);
+  return f.P ? fast_mult_fn<false, true>(f.w1, f.w0) : fast_mult_fn<false, false>(f.w1, f.w0);
+}
+
+bool is_mnop(const Insn& insn) {
+  return (insn.iw0 & 0xF7FF) == 0xC003 && (insn.iw1 & 0xFE00) == 0x1800;
+}
 
 void exec_dsp32mac(Cpu& cpu, const Insn& insn) {
   // MNOP: no unit in use and the h10/h00 bits clear (dst/src are ignored).
-  if ((insn.iw0 & 0xF7FF) == 0xC003 && (insn.iw1 & 0xFE00) == 0x1800) return;
+  if (is_mnop(insn)) return;
   const MacFields f(insn);
   const bool mac1 = f.w1 || f.op1 != 3;
   const bool mac0 = f.w0 || f.op0 != 3;
