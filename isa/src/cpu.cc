@@ -914,7 +914,12 @@ static_assert(Cpu::kDmemControlIndex == kDmemControl && Cpu::kEnDcplb == kEnCplb
 
 Cpu::DecodedBundle& Cpu::decode_at(uint32_t pc) {
   if (decode_cache_gen_ != mem.code_generation()) {
-    for (uint32_t k = 0; k <= decode_mask_; ++k) decode_cache_[k].key = 0;
+    // A table nothing was put in since it was cleared is still all zeros
+    // (empty); not touching it keeps its pages unallocated until used.
+    if (decode_cache_used_) {
+      for (uint32_t k = 0; k <= decode_mask_; ++k) decode_cache_[k].key = 0;
+      decode_cache_used_ = false;
+    }
     decode_cache_gen_ = mem.code_generation();
   }
   DecodedBundle& slot = decode_cache_[(pc >> 1) & decode_mask_];
@@ -967,6 +972,7 @@ Cpu::DecodedBundle& Cpu::decode_at(uint32_t pc) {
   d.timing = bundle_timing(b);
   if (cacheable) {
     mem.mark_code(pc, available * 2);
+    decode_cache_used_ = true;
     d.key = pc + 1;
     d.page_gen = mem.page_generation(pc);
     d.writes_seen = mem.code_writes();

@@ -98,7 +98,7 @@ struct CpuStats {
 class Cpu {
  public:
   // decode_cache_bits: log2 of the decoded-bundle table's entries (about
-  // 120 bytes each). The default suits whole programs; short-lived cores
+  // 190 bytes each). The default suits whole programs; short-lived cores
   // (fuzzing, unit tests) may take a small table.
   static constexpr unsigned kDefaultDecodeCacheBits = 15;
   explicit Cpu(Memory& memory, unsigned decode_cache_bits = kDefaultDecodeCacheBits);
@@ -429,8 +429,9 @@ class Cpu {
   std::unique_ptr<DecodedBundle[], FreeDeleter> decode_cache_;
   DecodedBundle uncached_{};  // for bundles the cache cannot hold
   uint64_t decode_cache_gen_ = ~uint64_t(0);
-  uint32_t decode_mask_;    // entries - 1
-  uint32_t bundle_pc_ = 0;  // PC of the bundle in flight, for exceptions
+  bool decode_cache_used_ = false;  // an entry was filled since the last clear
+  uint32_t decode_mask_;            // entries - 1
+  uint32_t bundle_pc_ = 0;          // PC of the bundle in flight, for exceptions
 
   struct PendingWrite {
     uint32_t* where;
