@@ -905,6 +905,8 @@ bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) 
 namespace {
 void slot_illegal_combination(Cpu& cpu, const Insn&) { cpu.illegal_combination(); }
 void slot_undefined(Cpu& cpu, const Insn&) { cpu.illegal_instruction(); }
+void fast_illegal_combination(Cpu& cpu, const FastInsn&) { cpu.illegal_combination(); }
+void fast_undefined(Cpu& cpu, const FastInsn&) { cpu.illegal_instruction(); }
 }  // namespace
 
 static_assert(Cpu::kImemControlIndex == kImemControl && Cpu::kEnIcplb == kEnCplb);
@@ -912,7 +914,12 @@ static_assert(Cpu::kDmemControlIndex == kDmemControl && Cpu::kEnDcplb == kEnCplb
 
 Cpu::DecodedBundle& Cpu::decode_at(uint32_t pc) {
   if (decode_cache_gen_ != mem.code_generation()) {
-    for (uint32_t k = 0; k <= decode_mask_; ++k) decode_cache_[k].key = 0;
+    // A table nothing was put in since it was cleared is still all zeros
+    // (empty); not touching it keeps its pages unallocated until used.
+    if (decode_cache_used_) {
+      for (uint32_t k = 0; k <= decode_mask_; ++k) decode_cache_[k].key = 0;
+      decode_cache_used_ = false;
+    }
     decode_cache_gen_ = mem.code_generation();
   }
   DecodedBundle& slot = decode_cache_[(pc >> 1) & decode_mask_];
@@ -951,17 +958,21 @@ Cpu::DecodedBundle& Cpu::decode_at(uint32_t pc) {
     if (b.parallel && k > 0 && (insn.iw0 & 0xC000) == 0xC000) {
       // Past the first slot only 16-bit instructions may issue.
       d.fn[k] = slot_illegal_combination;
+      d.x[k] = FastInsn{fast_illegal_combination, insn};
     } else if (insn.group == Group::Illegal && insn.len == 2) {
       // An unallocated 16-bit encoding in a bundle is reported as a bad
       // combination; an unallocated 32-bit one is always undefined.
       d.fn[k] = b.parallel ? slot_illegal_combination : slot_undefined;
+      d.x[k] = FastInsn{b.parallel ? fast_illegal_combination : fast_undefined, insn};
     } else {
       d.fn[k] = kSemantics[unsigned(insn.group)];
+      d.x[k] = select_fast(insn, b.parallel, k, pc);
     }
   }
   d.timing = bundle_timing(b);
   if (cacheable) {
     mem.mark_code(pc, available * 2);
+    decode_cache_used_ = true;
     d.key = pc + 1;
     d.page_gen = mem.page_generation(pc);
     d.writes_seen = mem.code_writes();
@@ -1016,7 +1027,7 @@ void Cpu::finish_bundle(uint32_t pc, uint8_t len) {
   s.pc = next;
 }
 
-template <bool kSingleStep>
+template <bool kSingleStep, bool kFast>
 void Cpu::run_bundle() {
   const uint32_t pc = s.pc;
   bundle_pc_ = pc;
@@ -1026,8 +1037,13 @@ void Cpu::run_bundle() {
   service_excause_ = -1;
   idle_cycles_ = 0;
   access_count_ = 0;
-  execute(d);
-  commit();
+  if constexpr (kFast) {
+    execute_fast(d);
+    if (pending_count_) commit();
+  } else {
+    execute(d);
+    commit();
+  }
   if (timing_on_) {
     if (mmu_dirty_) {
       timing_.configure_from_mmu(mmu);
@@ -1063,6 +1079,58 @@ void Cpu::run_bundle() {
   if (timer_running_) tick_timer(cycle_delay);
 }
 
+template <bool kTiming>
+[[gnu::always_inline]] inline void Cpu::run_fast_bundle() {
+  const uint32_t pc = s.pc;
+  bundle_pc_ = pc;
+  if (pc & 1) [[unlikely]]
+    raise_exception(EXC_INSN_MISALIGNED);
+  const DecodedBundle& d = lookup(pc);
+  branched_ = false;
+  service_excause_ = -1;
+  idle_cycles_ = 0;
+  access_count_ = 0;
+  execute_fast(d);
+  if (pending_count_) commit();
+  const uint8_t len = d.bundle.len;
+  uint32_t delay = 1;
+  if constexpr (kTiming) {
+    if (mmu_dirty_) [[unlikely]] {
+      timing_.configure_from_mmu(mmu);
+      mmu_dirty_ = false;
+    }
+    delay = timing_.retire(d.timing, pc, len, branched_, accesses_, access_count_);
+    if (idle_cycles_) [[unlikely]]
+      timing_.charge(Stall::Idle, idle_cycles_);
+  }
+  delay += idle_cycles_ + event_cycles_;
+  cycle_delay = delay;
+  event_cycles_ = 0;
+  ++stats_.bundles;
+  stats_.instructions += d.bundle.count;
+  stats_.cycles += delay;
+  if (s.syscfg & SYSCFG_CCEN) s.cycles += delay;
+  if (pc != s.lb[0] && pc != s.lb[1]) [[likely]] {
+    s.pc = branched_ ? next_pc_ : pc + len;
+  } else {
+    finish_bundle(pc, len);
+  }
+  if (service_excause_ >= 0) [[unlikely]] {
+    const uint32_t after = s.pc;
+    s.pc = pc;
+    take_exception(uint8_t(service_excause_), after);
+  }
+  if (timer_running_) tick_timer(delay);
+}
+
+template <bool kTiming>
+void Cpu::run_fast_bundles(uint64_t& n, uint64_t max_bundles) {
+  do {
+    run_fast_bundle<kTiming>();
+    ++n;
+  } while (n < max_bundles && !needs_slow_step_fast());
+}
+
 StopReason Cpu::trap_taken(const CpuTrap& trap, uint32_t pc) {
   pending_count_ = 0;
   try {
@@ -1087,10 +1155,11 @@ StopReason Cpu::step() {
     if (s.idle) return StopReason::Idle;
     // Hardware single step traps after each instruction below EVX.
     const int level = current_ivg();
-    if (operating() && (s.syscfg & SYSCFG_SSSTEP) && (level < 0 || level > 3)) {
-      run_bundle<true>();
+    const bool single_step = operating() && (s.syscfg & SYSCFG_SSSTEP) && (level < 0 || level > 3);
+    if (engine_ == Engine::Fast) {
+      single_step ? run_bundle<true, true>() : run_bundle<false, true>();
     } else {
-      run_bundle<false>();
+      single_step ? run_bundle<true, false>() : run_bundle<false, false>();
     }
   } catch (const CpuTrap& trap) {
     return trap_taken(trap, bundle_pc_);
@@ -1106,6 +1175,14 @@ StopReason Cpu::run(uint64_t max_bundles) { return run_until(UINT64_MAX, max_bun
 
 StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
   cycle_limit_ = cycle_limit;
+  const StopReason result =
+      engine_ == Engine::Fast ? run_loop<true>(max_bundles) : run_loop<false>(max_bundles);
+  cycle_limit_ = UINT64_MAX;
+  return result;
+}
+
+template <bool kFast>
+StopReason Cpu::run_loop(uint64_t max_bundles) {
   uint64_t n = 0;
   StopReason result = StopReason::InsnLimit;
   while (n < max_bundles) {
@@ -1125,10 +1202,18 @@ StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
     // The fast path: events, idle and single step need step(); the try
     // block is set up once for many bundles.
     try {
-      do {
-        run_bundle<false>();
-        ++n;
-      } while (n < max_bundles && !needs_slow_step());
+      if constexpr (kFast) {
+        if (timing_on_) {
+          run_fast_bundles<true>(n, max_bundles);
+        } else {
+          run_fast_bundles<false>(n, max_bundles);
+        }
+      } else {
+        do {
+          run_bundle<false, kFast>();
+          ++n;
+        } while (n < max_bundles && !needs_slow_step());
+      }
     } catch (const CpuTrap& trap) {
       ++n;
       const StopReason r = trap_taken(trap, bundle_pc_);
@@ -1144,7 +1229,6 @@ StopReason Cpu::run_until(uint64_t cycle_limit, uint64_t max_bundles) {
       break;
     }
   }
-  cycle_limit_ = UINT64_MAX;
   return result;
 }
 

@@ -30,4 +30,19 @@ ORGSIM_ISA_GROUPS(ORGSIM_ISA_DECLARE)
 // Indexed by Group.
 extern const SemanticFn kSemantics[unsigned(Group::Count)];
 
+// The group routines behind the fast engine's handler type, indexed by Group.
+extern const FastFn kGroupFallback[unsigned(Group::Count)];
+
+// The fast engine's slot at pc (fast_forms.cc): a handler of the form with
+// its operands when the form has one and is legal in this slot of the
+// bundle, else the group routine behind a direct call.
+FastInsn select_fast(const Insn& insn, bool parallel, unsigned slot, uint32_t pc);
+// The per-form handlers that live beside their group routine and share its
+// helpers (sem_dsp_shift.cc); nullptr when the form has none. direct: the
+// bundle has one slot.
+FastFn select_dsp32shiftimm_fast(const Insn& insn, bool direct, FastInsn& x);
+FastFn select_dsp32mult_fast(const Insn& insn, bool direct, FastInsn& x);  // sem_dsp_mac.cc
+// The dsp32mac encoding of MNOP (no unit in use), which does nothing.
+bool is_mnop(const Insn& insn);
+
 }  // namespace orgsim::isa
