@@ -11,6 +11,8 @@
  *           (default 1, 0: no end) frames, period_ms= between capture
  *           starts (default 0: as fast as they are delivered);
  *   worker  receives images and reports the CRC-32 of each;
+ *   busy    computes without pause (CRC-32 passes over 64 KB) while it
+ *           breathes: a fully loaded core, for speed measurements;
  *   other   (idle, relay, ...) breathes and keeps its table.
  * Every module prints its neighbour table once a simulated second. The
  * program never ends by itself (a role that fails says so and the module
@@ -47,6 +49,20 @@ static int sensor_setup(void) {
 }
 
 static void line_start(void) { org_print_time(org_now_ms()); }
+
+/* Role busy: a core that never waits (the load of the MPI speed benchmark,
+ * docs/scale.md): CRC-32 over a 64 KB buffer in SDRAM, again and again,
+ * while the organism's interrupts breathe; a marker per 16 passes. */
+static void run_busy(void) {
+  static uint8_t work[65536];
+  for (uint32_t k = 0; k < sizeof work; ++k) work[k] = (uint8_t)(k * 131u + 7u);
+  uint32_t crc = 0;
+  for (uint32_t pass = 0;; ++pass) {
+    crc ^= org_crc32(work, sizeof work);
+    work[pass % sizeof work] = (uint8_t)crc;
+    if ((pass & 15u) == 15u) org_marker("busy_passes", pass + 1);
+  }
+}
 
 static int run_camera(const struct org_config *cfg, uint8_t send_to, uint32_t frames,
                       uint32_t period_ms) {
@@ -133,6 +149,8 @@ int main(int argc, char **argv) {
     rc = run_camera(&cfg, (uint8_t)send_to, frames, period_ms);
   } else if (strcmp(cfg.role, "worker") == 0) {
     run_worker();
+  } else if (strcmp(cfg.role, "busy") == 0) {
+    run_busy();
   }
   if (rc) {
     /* The role could not go on (no sensor, a capture failed): said on the
