@@ -332,6 +332,13 @@ if(ORGSIM_CROSS AND ORGSIM_WITH_SYSTEMC AND Python3_FOUND)
     set_tests_properties(organism_ranks_${cfg} PROPERTIES TIMEOUT 900 LABELS "organism;mpi"
                          RUN_SERIAL TRUE ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   endforeach()
+  # A power fault on one rank seen by the others as in one process.
+  add_test(NAME organism_ranks_power_fault
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/organism/check_ranks.py
+            --orgsim $<TARGET_FILE:orgsim> --work ${CMAKE_CURRENT_BINARY_DIR}/organism
+            same ${CMAKE_CURRENT_SOURCE_DIR}/organism/configs/power_fault.yaml 6s)
+  set_tests_properties(organism_ranks_power_fault PROPERTIES TIMEOUT 900 LABELS "organism;mpi"
+                       RUN_SERIAL TRUE ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
   add_test(NAME organism_ranks_killed
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/organism/check_ranks.py
             --orgsim $<TARGET_FILE:orgsim> --work ${CMAKE_CURRENT_BINARY_DIR}/organism

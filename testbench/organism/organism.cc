@@ -682,10 +682,11 @@ sc_time Organism::trace_watermark() const {
                           sc_time(1, sc_core::SC_US) + max_propagation_;
   w = w > longest ? w - longest : sc_core::SC_ZERO_TIME;
   // A core's next span starts where its open one began.
+  // An unpowered one's "off" span starts where the power went.
   for (const Module& m : modules_) {
-    if (m.local && m.model->powered() && !m.model->core.finished() && m.busy_since < w) {
-      w = m.busy_since;
-    }
+    if (!m.local) continue;
+    if (m.model->powered() && !m.model->core.finished() && m.busy_since < w) w = m.busy_since;
+    if (!m.model->powered() && m.off_since < w) w = m.off_since;
   }
   return w;
 }

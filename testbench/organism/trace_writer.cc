@@ -187,14 +187,4 @@ void TraceWriter::flow_end(int pid, int tid, uint64_t id, const sc_core::sc_time
            ",\"id\":" + std::to_string(id) + ",\"ts\":" + micros(at) + "}");
 }
 
-void TraceWriter::counter(int pid, const std::string& name, const sc_core::sc_time& at,
-                          const std::string& series, double value) {
-  if (!out_) return;
-  char v[40];
-  std::snprintf(v, sizeof v, "%.3f", value);
-  hold(at, pid, 0,
-       "{\"ph\":\"C\",\"pid\":" + std::to_string(pid) + ",\"name\":\"" + escape(name) +
-           "\",\"ts\":" + micros(at) + ",\"args\":{\"" + escape(series) + "\":" + v + "}}");
-}
-
 }  // namespace orgsim::testbench

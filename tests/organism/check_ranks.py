@@ -58,6 +58,11 @@ def same(args):
             return [l for l in f if "wall_seconds" not in l and "guest_mips" not in l]
     if summary(outs[0]) != summary(outs[1]):
         fail("summary.json differs between 1 and 2 ranks (beyond wall time and speed)")
+    # The trace is written in time order (the watermark's promise).
+    with open(os.path.join(outs[0], "trace.json")) as f:
+        ts = [float(e["ts"]) for e in json.load(f)["traceEvents"] if "ts" in e]
+    if any(b < a for a, b in zip(ts, ts[1:])):
+        fail("trace.json is not in time order")
     with open(os.path.join(outs[1], "summary.txt")) as f:
         txt = f.read()
     if "rank 0: " not in txt or "rank 1: " not in txt:

@@ -48,9 +48,6 @@ class TraceWriter {
   // "f" with binding point "e" at the enclosing receiving span).
   void flow_start(int pid, int tid, uint64_t id, const sc_core::sc_time& at);
   void flow_end(int pid, int tid, uint64_t id, const sc_core::sc_time& at);
-  // A counter track value ("C").
-  void counter(int pid, const std::string& name, const sc_core::sc_time& at,
-               const std::string& series, double value);
 
   // Writes the held events that start before `watermark`, in order.
   void release(const sc_core::sc_time& watermark);
