@@ -51,13 +51,9 @@ std::string write_picture() {
   return path;
 }
 
+// The CRC-32 of IEEE 802.3 (the firmware's rt_crc32 is the same).
 uint32_t crc32(const std::vector<uint8_t>& bytes) {
-  uint32_t c = 0xFFFFFFFFu;
-  for (uint8_t b : bytes) {
-    c ^= b;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
+  return orgsim::models::ethernet::crc32(bytes.data(), bytes.size());
 }
 
 // What the camera model delivers for the picture at QVGA, YUYV, full range

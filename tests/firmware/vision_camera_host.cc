@@ -16,6 +16,7 @@
 
 #include "orgsim/models/camera/frame_source.h"
 #include "orgsim/models/camera/yuv422.h"
+#include "orgsim/models/emac/ethernet_port.h"
 #include "vb_camera.h"
 
 vb_memory_map vb_memory;
@@ -25,13 +26,9 @@ namespace {
 constexpr uint32_t kWidth = 320, kHeight = 240;
 std::vector<uint8_t> g_frames[2];
 
+// The CRC-32 of IEEE 802.3 (the firmware's rt_crc32 is the same).
 uint32_t crc32(const std::vector<uint8_t>& bytes) {
-  uint32_t c = 0xFFFFFFFFu;
-  for (uint8_t b : bytes) {
-    c ^= b;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
+  return orgsim::models::ethernet::crc32(bytes.data(), bytes.size());
 }
 
 }  // namespace
