@@ -10,6 +10,7 @@
  * down-sampler, COM3/SCALING_DCWCTR) and sync=high|low (COM10 HREF and
  * VSYNC polarity, PPI POLS to match); tests/rtl compares the frames of the
  * TLM and RTL camera paths with them. */
+#include <orgsim/rt/ov7670.h> /* rt_crc32 */
 #include <orgsim/runtime.h>
 #include <stdio.h>
 #include <string.h>
@@ -22,16 +23,6 @@
 uint16_t frame[MAX_WIDTH * MAX_HEIGHT] __attribute__((aligned(32)));
 static unsigned width = 320, height = 240;
 static int sync_low;
-
-static uint32_t crc32(const void *data, size_t n) {
-  const uint8_t *p = data;
-  uint32_t c = 0xFFFFFFFFu;
-  while (n--) {
-    c ^= *p++;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
-}
 
 static int sensor_setup(void) {
   const uint8_t com7 = width == 320 ? 0x10 : 0x00; /* QVGA, else VGA; YUV */
@@ -94,6 +85,6 @@ int main(int argc, char **argv) {
     orgsim_marker("capture done", (uint32_t)k);
   }
   printf("camera: frame %ux%u crc32 %08lx\n", width, height,
-         (unsigned long)crc32(frame, (size_t)width * height * 2));
+         (unsigned long)rt_crc32(frame, (size_t)width * height * 2));
   return 0;
 }

@@ -8,6 +8,7 @@
  *   3. bytes, written in reverse order (X_MODIFY -1) into SDRAM.
  * The program prints the CRC-32 of each destination; tests/firmware
  * computes the same from the same data on the host. */
+#include <orgsim/rt/ov7670.h> /* rt_crc32 */
 #include <orgsim/runtime.h>
 #include <stdio.h>
 #include <string.h>
@@ -20,16 +21,6 @@ static uint32_t dst1[1024] RT_L1_BSS __attribute__((aligned(32)));
 static uint16_t dst2[32][64] __attribute__((aligned(32)));
 static uint8_t dst3[4096] __attribute__((aligned(32)));
 static struct dma_desc_large sd[3], dd[3];
-
-static uint32_t crc32(const void *data, size_t n) {
-  const uint8_t *p = data;
-  uint32_t c = 0xFFFFFFFFu;
-  while (n--) {
-    c ^= *p++;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
-}
 
 int main(void) {
   uint32_t x = SEED;
@@ -75,8 +66,8 @@ int main(void) {
   printf("mdma: status %s, s0 irq 0x%04x d0 irq 0x%04x\n", r ? "error" : "ok",
          dma_irq_status(DMA_CH_MDMA_S0), dma_irq_status(DMA_CH_MDMA_D0));
   printf("mdma: crc32 l1 %08lx transposed %08lx reversed %08lx\n",
-         (unsigned long)crc32(dst1, sizeof dst1), (unsigned long)crc32(dst2, sizeof dst2),
-         (unsigned long)crc32(dst3, sizeof dst3));
+         (unsigned long)rt_crc32(dst1, sizeof dst1), (unsigned long)rt_crc32(dst2, sizeof dst2),
+         (unsigned long)rt_crc32(dst3, sizeof dst3));
   printf("mdma: %lu core cycles for 12 KB\n", (unsigned long)(c1 - c0));
   return r ? 1 : 0;
 }

@@ -3,6 +3,7 @@
  * 0x1000 (CRC-32 against the host's CRC of the same bytes of the flash
  * image), then a page program of 256 bytes into erased flash and its read
  * back. tests/firmware loads a known file as the flash image. */
+#include <orgsim/rt/ov7670.h> /* rt_crc32 */
 #include <orgsim/runtime.h>
 #include <stdio.h>
 
@@ -14,23 +15,13 @@
 static uint8_t buf[READ_LEN];
 static uint8_t page[256], back[256];
 
-static uint32_t crc32(const void *data, size_t n) {
-  const uint8_t *p = data;
-  uint32_t c = 0xFFFFFFFFu;
-  while (n--) {
-    c ^= *p++;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-  }
-  return ~c;
-}
-
 int main(void) {
   spi_init(4, 1); /* SCK = SCLK / 8 = 12.5 MHz, mode 3 */
   printf("spi: flash id %06lx status %02x\n", (unsigned long)spi_flash_read_id(FLASH_SSEL),
          spi_flash_status(FLASH_SSEL));
   spi_flash_read(FLASH_SSEL, READ_AT, buf, READ_LEN);
   printf("spi: read %u bytes at 0x%lx crc32 %08lx\n", READ_LEN, (unsigned long)READ_AT,
-         (unsigned long)crc32(buf, READ_LEN));
+         (unsigned long)rt_crc32(buf, READ_LEN));
   for (unsigned k = 0; k < sizeof page; ++k) page[k] = (uint8_t)(k * 13 + 7);
   const uint8_t status = spi_flash_program_page(FLASH_SSEL, PROGRAM_AT, page, sizeof page);
   spi_flash_read(FLASH_SSEL, PROGRAM_AT, back, sizeof back);
