@@ -67,7 +67,6 @@ module ov7670_video (
   logic [ 4:0] c_pclk_div;  // pixel clocks per byte, 1..16
   logic [11:0] c_line_clocks;  // pixel clocks per line
   logic [11:0] c_frame_lines;
-  logic [10:0] c_line_bytes;  // bytes per HREF
   logic [11:0] c_href_offset;  // pixel clocks from line start to HREF
   logic [11:0] c_first_line;  // sensor line of the window's first line
   logic [ 9:0] c_window;  // window lines (A)
@@ -130,35 +129,37 @@ module ov7670_video (
   wire         last_v = vcount == c_frame_lines - 12'd1;
   wire         wrap_frame = last_pre && last_h && last_v;
 
-  // Window bookkeeping for the line after the current one.
-  wire  [11:0] v_next = last_v ? 12'd0 : vcount + 12'd1;
-  wire         in_window_next = v_next >= c_first_line && v_next < c_first_line + 12'(c_window);
-  wire  [ 9:0] win_next = 10'(v_next - c_first_line);
-  // Output line at window line s iff s*H mod A is 0 or above A - H.
-  wire  [10:0] dda_sum = 11'(dda) + 11'(c_height);
-  wire  [ 9:0] dda_next = (win_next == 10'd0) ? 10'd0 :
-                          (dda_sum >= 11'(c_window)) ? 10'(dda_sum - 11'(c_window)) : 10'(dda_sum);
-  wire  [ 9:0] outputs_done = out_line + (line_is_output ? 10'd1 : 10'd0);
+  // HREF window of the current line, in pixel clocks (its end latched with
+  // the configuration: c_href_offset + bytes x pixel clocks per byte).
+  logic [15:0] c_href_end;
+  wire         h_active = line_is_output && hcount >= c_href_offset && 16'(hcount) < c_href_end;
 
-  // HREF window of the current line, in pixel clocks.
-  wire  [15:0] href_len = 16'(c_line_bytes) * 16'(c_pclk_div);
-  wire         h_active = line_is_output && hcount >= c_href_offset &&
-                          16'(hcount) < 16'(c_href_offset) + href_len;
-
-  always_ff @(posedge clk) begin
+  // The next line's window bookkeeping is local to the counters' block,
+  // computed at a line's last clock only (the logic is the same as wires).
+  always_ff @(posedge clk) begin : counters
+    logic [ 4:0] pclk_div;
+    logic [10:0] line_bytes;  // bytes per HREF
+    logic [11:0] href_offset;
+    logic [11:0] v_next;
+    logic        in_window_next;
+    logic [ 9:0] win_next, dda_next, outputs_done;
+    logic [10:0] dda_sum;
     if (rst || wrap_frame) begin
       // Latch the configuration for the frame that starts.
       c_clkrc_div <= reg_clkrc[6] ? 7'd1 : 7'(reg_clkrc[5:0]) + 7'd1;
       // COM14[4]: PCLK divided by 2^COM14[2:0], at most 16.
-      c_pclk_div <= !reg_com14[4] ? 5'd1 : (reg_com14[2:0] > 3'd4) ? 5'd16 : 5'd1 << reg_com14[2:0];
+      pclk_div = !reg_com14[4] ? 5'd1 : (reg_com14[2:0] > 3'd4) ? 5'd16 : 5'd1 << reg_com14[2:0];
+      c_pclk_div <= pclk_div;
       c_line_clocks <= {line_tp[10:0], 1'b0};
       c_frame_lines <= frame_lines;
-      c_line_bytes <= min11(hwindow({reg_hstart, reg_href[2:0]}, {reg_hstop, reg_href[5:3]},
-                                    line_tp[10:0]),
-                            {1'b0, output_width(reg_com7[5:3], reg_com3[2], reg_dcw[1:0])}) << 1;
+      line_bytes = min11(hwindow({reg_hstart, reg_href[2:0]}, {reg_hstop, reg_href[5:3]},
+                                 line_tp[10:0]),
+                         {1'b0, output_width(reg_com7[5:3], reg_com3[2], reg_dcw[1:0])}) << 1;
       // HREF moves with HSTART from its reset value (2 pixel clocks per tP).
-      c_href_offset <= ({reg_hstart, reg_href[2:0]} >= 11'(HSTART_RESET)) ?
-                       {{reg_hstart, reg_href[2:0]} - 11'(HSTART_RESET), 1'b0} : 12'd0;
+      href_offset = ({reg_hstart, reg_href[2:0]} >= 11'(HSTART_RESET)) ?
+                    {{reg_hstart, reg_href[2:0]} - 11'(HSTART_RESET), 1'b0} : 12'd0;
+      c_href_offset <= href_offset;
+      c_href_end <= 16'(href_offset) + 16'(line_bytes) * 16'(pclk_div);
       // The first window line moves with VSTRT (FIRST_LINE > VSTART_RESET:
       // the window never reaches into VSYNC).
       c_first_line <= 12'({reg_vstrt, reg_vref[1:0]}) + 12'(FIRST_LINE - VSTART_RESET);
@@ -184,6 +185,15 @@ module ov7670_video (
         pph <= last_pph ? 5'd0 : pph + 5'd1;
         if (h_active && last_pph) byte_index <= byte_index + 11'd1;
         if (last_h) begin
+          // Window bookkeeping for the line after the current one.
+          v_next = last_v ? 12'd0 : vcount + 12'd1;
+          in_window_next = v_next >= c_first_line && v_next < c_first_line + 12'(c_window);
+          win_next = 10'(v_next - c_first_line);
+          // Output line at window line s iff s*H mod A is 0 or above A - H.
+          dda_sum = 11'(dda) + 11'(c_height);
+          dda_next = (win_next == 10'd0) ? 10'd0 :
+                     (dda_sum >= 11'(c_window)) ? 10'(dda_sum - 11'(c_window)) : 10'(dda_sum);
+          outputs_done = out_line + (line_is_output ? 10'd1 : 10'd0);
           pph <= 5'd0;
           hcount <= 12'd0;
           vcount <= v_next;

@@ -59,24 +59,11 @@ module ppi_rx (
 
   wire        mode_one_sync = port_cfg == 2'b00;
   wire        mode_ext_syncs = port_cfg == 2'b10;
-  wire        receiving = port_en && !port_dir && xfr_type == 2'b11 &&
-                          (mode_one_sync || mode_ext_syncs);
-  // Packing applies to 8-bit data only.
-  wire        packing = pack_en && dlen == 3'd0;
-  // DLEN: 000 8 bits, 001 10 bits, 010..111 11..16 bits.
-  wire [ 4:0] data_bits = (dlen == 3'd0) ? 5'd8 : 5'd9 + 5'(dlen);
-  wire [15:0] data_mask = 16'((17'd1 << data_bits) - 17'd1);
 
   // The sample edge: rising edge of PPI_CLK, or falling with POLC.
   wire        sample_clk = ppi_clk ^ polc;
 
-  // Active levels of the syncs and their previous samples.
-  wire        fs1_on = fs1 ^ pols;
-  wire        fs2_on = fs2 ^ pols;
-  logic fs1_was, fs2_was, fs3_q;
-  wire         fs1_edge = fs1_on && !fs1_was;
-  wire         fs2_edge = fs2_on && !fs2_was;
-
+  logic fs1_was, fs2_was, fs3_q;  // the syncs' active levels at the last sample
   logic        synced;  // a frame start seen since enabling (2/3 syncs)
   logic [15:0] lines;  // FS1 lines of this frame
   logic        in_line;
@@ -84,18 +71,35 @@ module ppi_rx (
   logic [ 7:0] low_byte;
   logic        have_low;
 
-  // Does this sample start a line?
-  wire         line_go = receiving && !in_line && fs1_edge &&
-                         (mode_one_sync || (synced && !fs2_edge && lines < frame));
-  wire         active = in_line || line_go;
-  wire  [16:0] cur = line_go ? 17'd0 : pos;
-  wire  [16:0] last_pos = 17'(delay) + 17'(count);
-  wire  [16:0] k = cur - 17'(delay);
-  wire         taken = active && cur >= 17'(delay) && !(skip_en && ((k[0] == 1'b0) == skip_eo));
-  wire         last = active && cur == last_pos;
-  wire  [15:0] sample = data & data_mask;
-
-  always_ff @(posedge sample_clk) begin
+  // The decisions of a sample are local to the sample edge's block, so that
+  // a simulator computes them once per sample, not at every change of the
+  // pins or registers (the logic is the same).
+  always_ff @(posedge sample_clk) begin : sample_edge
+    // Active levels of the syncs and their edges since the last sample.
+    logic fs1_on, fs2_on, fs1_edge, fs2_edge;
+    logic line_go, active, taken, last;  // does this sample start a line, ...
+    logic [16:0] cur;
+    logic k_odd;  // taken sample number cur - PPI_DELAY is odd
+    logic [15:0] sample;
+    logic receiving, packing;
+    logic [4:0] data_bits;
+    receiving = port_en && !port_dir && xfr_type == 2'b11 && (mode_one_sync || mode_ext_syncs);
+    // Packing applies to 8-bit data only.
+    packing = pack_en && dlen == 3'd0;
+    // DLEN: 000 8 bits, 001 10 bits, 010..111 11..16 bits.
+    data_bits = (dlen == 3'd0) ? 5'd8 : 5'd9 + 5'(dlen);
+    fs1_on = fs1 ^ pols;
+    fs2_on = fs2 ^ pols;
+    fs1_edge = fs1_on && !fs1_was;
+    fs2_edge = fs2_on && !fs2_was;
+    line_go = receiving && !in_line && fs1_edge &&
+              (mode_one_sync || (synced && !fs2_edge && lines < frame));
+    active = in_line || line_go;
+    cur = line_go ? 17'd0 : pos;
+    k_odd = cur[0] ^ delay[0];
+    taken = active && cur >= 17'(delay) && !(skip_en && (!k_odd == skip_eo));
+    last = active && cur == 17'(delay) + 17'(count);
+    sample = data & 16'((17'd1 << data_bits) - 17'd1);
     if (rst) begin
       fs1_was <= 1'b0;
       fs2_was <= 1'b0;
@@ -162,6 +166,6 @@ module ppi_rx (
     end
   end
 
-  // FLD_SEL and DMA32 (not modelled), the field input, k's upper bits.
-  wire unused_ok = &{1'b0, fs3_q, control[8], control[6], k[16:1]};
+  // FLD_SEL and DMA32 (not modelled), the field input.
+  wire unused_ok = &{1'b0, fs3_q, control[8], control[6]};
 endmodule
