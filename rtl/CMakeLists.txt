@@ -43,5 +43,18 @@ verilate(orgsim_rtl_cam_ppi
   TOP_MODULE cam_ppi
   PREFIX Vcam_ppi
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
-target_compile_options(orgsim_rtl_cam_ppi PRIVATE -w)
+target_compile_options(orgsim_rtl_cam_ppi PRIVATE -w -fno-semantic-interposition)
 set_target_properties(orgsim_rtl_cam_ppi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The model's generated files as one translation unit, and no semantic
+# interposition (the library is position-independent: without it the
+# compiler must keep every extern function callable), so that Verilator's
+# scheduling (eval, its trigger and region functions, in different files)
+# is inlined into eval() (docs/rtl.md "Speed"). Verilator's runtime stays
+# apart.
+get_target_property(ORGSIM_RTL_CAM_PPI_SOURCES orgsim_rtl_cam_ppi SOURCES)
+foreach(src ${ORGSIM_RTL_CAM_PPI_SOURCES})
+  if(src MATCHES "/Vcam_ppi[^/]*\\.cpp$")
+    set_source_files_properties(${src} TARGET_DIRECTORY orgsim_rtl_cam_ppi PROPERTIES UNITY_GROUP model)
+  endif()
+endforeach()
+set_target_properties(orgsim_rtl_cam_ppi PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)

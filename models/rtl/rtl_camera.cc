@@ -155,6 +155,10 @@ void RtlCameraPpi::restart(const sc_core::sc_time& at) {
 void RtlCameraPpi::new_frame() {
   // The pins show the frame's first clock now (cycle_, after its rising
   // edge): the time base restarts here with the latched mode's clock.
+  if (!chunk_.empty() && !chunk_last_fixed_) {
+    chunk_last_ = time_of(chunk_last_half_);
+    chunk_last_fixed_ = true;
+  }
   frame_start_time_ = time_of(2 * cycle_);
   origin_ = frame_start_time_;
   cycle_ = 0;
@@ -172,7 +176,8 @@ void RtlCameraPpi::on_sample_edge(bool rising) {
     const uint16_t w = top_->word;
     chunk_.push_back(uint8_t(w));
     if (!top_->word_half) chunk_.push_back(uint8_t(w >> 8));
-    chunk_last_ = time_of(2 * cycle_ + (rising ? 0 : 1));
+    chunk_last_half_ = 2 * cycle_ + (rising ? 0 : 1);
+    chunk_last_fixed_ = false;
     if (chunk_.size() >= kChunkBytes) flush_chunk();
   }
   if (top_->line_end) {
@@ -187,7 +192,8 @@ void RtlCameraPpi::flush_chunk() {
   if (chunk_.empty()) return;
   if (!refused_) {
     const uint32_t n = uint32_t(chunk_.size());
-    if (ppi_.deliver(chunk_.data(), n, chunk_last_) < n) {
+    const sc_core::sc_time last = chunk_last_fixed_ ? chunk_last_ : time_of(chunk_last_half_);
+    if (ppi_.deliver(chunk_.data(), n, last) < n) {
       // The channel stopped taking data: the PPI's FIFO fills, and the rest
       // of this line overruns (as the transaction-level PPI drops it).
       refused_ = true;
@@ -218,7 +224,11 @@ void RtlCameraPpi::clock_edge(bool rising) {
     }
   }
   const bool sample_clk = top_->pclk ^ ((control_ >> 14) & 1);
-  if (sample_clk && !prev_sample_clk_) on_sample_edge(rising);
+  // Most samples output nothing (blanking, the first byte of a packed word).
+  if (sample_clk && !prev_sample_clk_ &&
+      (top_->word_valid | top_->line_end | top_->ovr | top_->ft_err)) {
+    on_sample_edge(rising);
+  }
   prev_sample_clk_ = sample_clk;
   if (vcd_) vcd_dump(rising);
 }

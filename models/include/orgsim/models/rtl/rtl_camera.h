@@ -90,6 +90,11 @@ class RtlCameraPpi : public sc_core::sc_module {
   uint64_t enable_cycle_ = 0;  // PORT_EN reaches the RTL at this clock
   uint16_t control_ = 0;
   std::vector<uint8_t> chunk_;
+  // The sample edge of the chunk's last word in half clocks of the time
+  // base; made a time only when the chunk goes to DMA (or when the time base
+  // restarts under a pending chunk), not for every word.
+  uint64_t chunk_last_half_ = 0;
+  bool chunk_last_fixed_ = false;
   sc_core::sc_time chunk_last_;
   bool refused_ = false;  // the DMA channel took less this segment
 
