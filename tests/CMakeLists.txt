@@ -28,10 +28,19 @@ if(ORGSIM_WITH_SYSTEMC)
       ENVIRONMENT ORGSIM_RTL_COVERAGE=${CMAKE_CURRENT_BINARY_DIR}/rtl_${block}.coverage.dat
       FIXTURES_SETUP rtl_coverage_data)
   endforeach()
+  # The connector's host cost alone, for `valgrind --tool=callgrind`
+  # (docs/rtl.md "Speed"); not a test.
+  add_executable(rtl_bench_cam_ppi rtl/bench_cam_ppi.cc)
+  target_link_libraries(rtl_bench_cam_ppi PRIVATE orgsim_rtl_cam_ppi)
+  target_compile_options(rtl_bench_cam_ppi PRIVATE -Wno-unused-parameter)
   # The capture example through the TLM and the RTL camera path, for every
   # output size and both sync polarities (docs/rtl.md "Equivalence").
   add_executable(rtl_camera_equivalence rtl/test_camera_equivalence.cc)
   target_link_libraries(rtl_camera_equivalence PRIVATE orgsim_models GTest::gtest)
+  # Declared here as in tests/vision/ (added later), or a first configure
+  # would see it empty and leave the equivalence tests out.
+  set(ORGSIM_OPENCV_DATA "/usr/share/doc/opencv-doc/examples/data" CACHE PATH
+      "opencv-doc sample images (Debian package opencv-doc)")
   set(ORGSIM_RTL_PICTURE ${ORGSIM_OPENCV_DATA}/baboon.jpg)
   if(ORGSIM_CROSS AND EXISTS ${ORGSIM_RTL_PICTURE})
     foreach(size vga qvga qqvga)
