@@ -18,8 +18,8 @@ target_compile_options(orgsim_rtl_cam_timing PRIVATE -w)
 # (tests/rtl/); the coverage data goes to docs/rtl.md.
 set(ORGSIM_RTL_BLOCKS
   "ov7670_video|camera/ov7670_video.sv"
-  "ppi_rx|ppi/ppi_rx.sv"
-  "cam_ppi|top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv")
+  "ppi_rx|ppi/ppi_rx.sv ppi/ppi_rx_core.sv"
+  "cam_ppi|top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx_core.sv")
 foreach(block ${ORGSIM_RTL_BLOCKS})
   string(REPLACE "|" ";" parts "${block}")
   list(GET parts 0 top)
@@ -39,7 +39,7 @@ endforeach()
 # optimised for speed.
 add_library(orgsim_rtl_cam_ppi STATIC)
 verilate(orgsim_rtl_cam_ppi
-  SOURCES top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv
+  SOURCES top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx_core.sv
   TOP_MODULE cam_ppi
   PREFIX Vcam_ppi
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)

@@ -58,8 +58,8 @@ if(ORGSIM_WITH_SYSTEMC)
   foreach(lint
       "camera/cam_timing.v"
       "camera/ov7670_video.sv"
-      "ppi/ppi_rx.sv"
-      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv")
+      "ppi/ppi_rx.sv ppi/ppi_rx_core.sv"
+      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx_core.sv")
     separate_arguments(srcs UNIX_COMMAND "${lint}")
     list(GET srcs 0 first)
     get_filename_component(block ${first} NAME_WE)

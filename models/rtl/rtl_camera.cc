@@ -75,16 +75,19 @@ RtlCameraPpi::RtlCameraPpi(sc_core::sc_module_name name, OvSensor& sensor, Ppi& 
   top_->eval();
   top_->clk = 1;
   top_->eval();
+  note_sample_phase();
   top_->clk = 0;
   top_->eval();
   top_->ppi_rst = 0;
-  prev_sample_clk_ = top_->pclk;
   SC_THREAD(run);
 }
 
 RtlCameraPpi::~RtlCameraPpi() {
   if (top_) top_->final();
-  if (vcd_) std::fclose(vcd_);
+  if (vcd_) {
+    vcd_write(~0ull);
+    std::fclose(vcd_);
+  }
 }
 
 void RtlCameraPpi::trace_vcd(const std::string& path, const sc_core::sc_time& from,
@@ -143,10 +146,10 @@ void RtlCameraPpi::restart(const sc_core::sc_time& at) {
   // The reset clock takes no time; the PPI's samples of it are ignored.
   top_->clk = 1;
   top_->eval();
+  note_sample_phase();
   top_->clk = 0;
   top_->eval();
   top_->sensor_rst = 0;
-  prev_sample_clk_ = top_->pclk ^ ((top_->ppi_control >> 14) & 1);
   chunk_.clear();
   origin_ = at;
   cycle_ = 0;
@@ -171,12 +174,13 @@ void RtlCameraPpi::new_frame() {
   frame_data_ = nullptr;
 }
 
-void RtlCameraPpi::on_sample_edge(bool rising) {
+// The PPI's outputs of a sample taken at half clock `sample_half`.
+void RtlCameraPpi::on_sample(uint64_t sample_half) {
   if (top_->word_valid) {
     const uint16_t w = top_->word;
     chunk_.push_back(uint8_t(w));
     if (!top_->word_half) chunk_.push_back(uint8_t(w >> 8));
-    chunk_last_half_ = 2 * cycle_ + (rising ? 0 : 1);
+    chunk_last_half_ = sample_half;
     chunk_last_fixed_ = false;
     if (chunk_.size() >= kChunkBytes) flush_chunk();
   }
@@ -203,58 +207,102 @@ void RtlCameraPpi::flush_chunk() {
   chunk_.clear();
 }
 
-void RtlCameraPpi::clock_edge(bool rising) {
-  top_->clk = rising;
+// Where the PPI's sample of the next master edge lies (see sample_back_),
+// from the pins after a rising edge: undivided, PCLK ^ POLC high in the
+// clock's first half means the sample edge is the rising master edge.
+void RtlCameraPpi::note_sample_phase() {
+  const bool polc = (top_->ppi_control >> 14) & 1;
+  sample_back_ = top_->pclk_undivided ? ((top_->pclk ^ polc) & 1 ? 0 : 1) : 2;
+}
+
+void RtlCameraPpi::rising_edge() {
+  top_->clk = 1;
   top_->eval();
-  if (rising) {
-    if (top_->frame_start) new_frame();
-    if (top_->rd_en) {
-      if (!frame_fetched_) {
-        const std::vector<uint8_t>& bytes =
-            sensor_.frame_bytes(current_frame_, frame_start_time_, frame_mode_);
-        frame_data_ = bytes.data();
-        frame_line_bytes_ = frame_mode_.width * 2;
-        frame_lines_ = frame_mode_.height;
-        frame_fetched_ = true;
-      }
-      const uint32_t line = top_->rd_line, col = top_->rd_col;
-      top_->rd_data = (line < frame_lines_ && col < frame_line_bytes_)
-                          ? frame_data_[line * frame_line_bytes_ + col]
-                          : 0;
+  // The PPI's sample of the half clock before (or of this edge) first, in
+  // the time base it belongs to; a sample before the time base's clock 0
+  // is of the reset clock, which takes no time (ignored).
+  if (top_->ppi_sampled) {
+    const uint64_t sample_half = 2 * cycle_ - sample_back_;
+    if (2 * cycle_ >= sample_back_ &&
+        (top_->word_valid | top_->line_end | top_->ovr | top_->ft_err)) {
+      on_sample(sample_half);
     }
+    if (vcd_ && 2 * cycle_ >= sample_back_) vcd_ppi_sample(sample_half);
   }
-  const bool sample_clk = top_->pclk ^ ((control_ >> 14) & 1);
-  // Most samples output nothing (blanking, the first byte of a packed word).
-  if (sample_clk && !prev_sample_clk_ &&
-      (top_->word_valid | top_->line_end | top_->ovr | top_->ft_err)) {
-    on_sample_edge(rising);
+  note_sample_phase();
+  if (top_->frame_start) new_frame();
+  if (top_->rd_en) {
+    if (!frame_fetched_) {
+      const std::vector<uint8_t>& bytes =
+          sensor_.frame_bytes(current_frame_, frame_start_time_, frame_mode_);
+      frame_data_ = bytes.data();
+      frame_line_bytes_ = frame_mode_.width * 2;
+      frame_lines_ = frame_mode_.height;
+      frame_fetched_ = true;
+    }
+    const uint32_t line = top_->rd_line, col = top_->rd_col;
+    top_->rd_data = (line < frame_lines_ && col < frame_line_bytes_)
+                        ? frame_data_[line * frame_line_bytes_ + col]
+                        : 0;
   }
-  prev_sample_clk_ = sample_clk;
-  if (vcd_) vcd_dump(rising);
+  if (vcd_) vcd_pins(2 * cycle_);
+}
+
+void RtlCameraPpi::falling_edge() {
+  top_->clk = 0;
+  top_->eval();
+  if (vcd_) vcd_pins(2 * cycle_ + 1);
+}
+
+// The RTL's PPI inputs; a new segment also resets the DMA side's refusal.
+void RtlCameraPpi::apply_ppi_inputs(const PpiInputs& in, bool enabled, bool new_segment) {
+  top_->ppi_control = enabled ? in.control : uint16_t(in.control & ~PPI_PORT_EN);
+  top_->ppi_count = in.count;
+  top_->ppi_delay = in.delay;
+  top_->ppi_frame = in.frame;
+  if (new_segment) {
+    refused_ = false;
+    top_->fifo_ready = 1;
+  }
 }
 
 // One sensor line: from its first master clock to the next line's, with the
-// registers as they are now.
+// registers as they are now. The PPI's inputs count from the line's first
+// clock, as the samples' times do: they reach the RTL at the edge that
+// evaluates that clock's sample (one edge later when sample_back_ > 0, the
+// edge before still evaluating the last line's sample with its inputs).
+// Clocks count within the segment: the time base restarts at a frame's
+// first clock.
 void RtlCameraPpi::run_segment() {
   set_sensor_inputs();
-  control_ = ppi_.control();
-  top_->ppi_count = ppi_.count();
-  top_->ppi_delay = ppi_.delay();
-  top_->ppi_frame = ppi_.frame();
+  const PpiInputs previous = segment_;
+  segment_.control = ppi_.control();
+  segment_.count = ppi_.count();
+  segment_.delay = ppi_.delay();
+  segment_.frame = ppi_.frame();
   // PORT_EN counts from the core's local time of its write.
-  enable_cycle_ =
-      (control_ & PPI_PORT_EN) ? std::max(cycle_, cycles_until(ppi_.enabled_at())) : kNever;
-  top_->ppi_control = cycle_ >= enable_cycle_ ? control_ : uint16_t(control_ & ~PPI_PORT_EN);
-  refused_ = false;
-  top_->fifo_ready = 1;
-  for (;;) {
-    if (cycle_ == enable_cycle_) top_->ppi_control = control_;
-    clock_edge(true);
-    clock_edge(false);
+  const uint64_t enable_k = (segment_.control & PPI_PORT_EN)
+                                ? std::max(cycle_, cycles_until(ppi_.enabled_at())) - cycle_
+                                : kNever;
+  const uint64_t lag = sample_back_ ? 1 : 0;
+  if (lag) {
+    apply_ppi_inputs(previous, segment_enabled_at_end_, false);
+  } else {
+    apply_ppi_inputs(segment_, enable_k == 0, true);
+  }
+  const uint64_t enable_at = (enable_k != kNever && enable_k > 0) ? enable_k + lag : kNever;
+  for (uint64_t k = 0;; ++k) {
+    if (lag && k == 1) apply_ppi_inputs(segment_, enable_k == 0, true);
+    if (k == enable_at) apply_ppi_inputs(segment_, true, false);
+    rising_edge();
+    falling_edge();
     const bool line_ends = top_->line_next;
     ++cycle_;
     ++clocks_total_;
-    if (line_ends) return;
+    if (line_ends) {
+      segment_enabled_at_end_ = enable_k <= k;
+      return;
+    }
   }
 }
 
@@ -295,38 +343,64 @@ void RtlCameraPpi::run() {
   }
 }
 
-void RtlCameraPpi::vcd_dump(bool rising) {
-  const sc_core::sc_time t = time_of(2 * cycle_ + (rising ? 0 : 1));
+void RtlCameraPpi::vcd_pins(uint64_t half) {
+  const sc_core::sc_time t = time_of(half);
   if (t < vcd_from_ || t >= vcd_until_) return;
-  const uint32_t pins = uint32_t(top_->pclk) | uint32_t(top_->href) << 1 |
-                        uint32_t(top_->vsync) << 2 | uint32_t(top_->d) << 3 |
-                        uint32_t(top_->word_valid) << 11;
-  const uint32_t word = top_->word;
-  if (pins == vcd_prev_ && word == vcd_prev_word_) return;
-  if (vcd_prev_ == ~0u) std::fputs("$dumpvars\n", vcd_);
   const uint64_t ps = uint64_t(std::llround(t.to_seconds() * 1e12));
-  if (ps != vcd_last_ps_) std::fprintf(vcd_, "#%llu\n", static_cast<unsigned long long>(ps));
-  vcd_last_ps_ = ps;
-  // The first change written carries every signal's value.
-  const bool first = vcd_prev_ == ~0u;
-  const uint32_t changed = first ? ~0u : pins ^ vcd_prev_;
-  if (changed & 1) std::fprintf(vcd_, "%u!\n", pins & 1);
-  if (changed & 2) std::fprintf(vcd_, "%u\"\n", (pins >> 1) & 1);
-  if (changed & 4) std::fprintf(vcd_, "%u#\n", (pins >> 2) & 1);
-  if (changed & 0x7F8) {
-    std::fputc('b', vcd_);
-    for (int b = 7; b >= 0; --b) std::fputc('0' + ((pins >> (3 + b)) & 1), vcd_);
-    std::fputs(" $\n", vcd_);
+  const uint32_t pins = uint32_t(top_->pclk) | uint32_t(top_->href) << 1 |
+                        uint32_t(top_->vsync) << 2 | uint32_t(top_->d) << 3 | vcd_ppi_;
+  vcd_pending_.push_back({ps, pins, vcd_word_});
+  // A half clock is complete when the next rising edge's sample is known:
+  // the one evaluated there lies at most two half clocks back.
+  if (half % 2 == 0) vcd_write(ps);
+}
+
+// The PPI's outputs change at the sample's time, already among the pending
+// half clocks.
+void RtlCameraPpi::vcd_ppi_sample(uint64_t half) {
+  const uint64_t ps = uint64_t(std::llround(time_of(half).to_seconds() * 1e12));
+  vcd_ppi_ = uint32_t(top_->word_valid) << 11;
+  vcd_word_ = top_->word;
+  for (VcdEntry& e : vcd_pending_) {
+    if (e.ps >= ps) {
+      e.pins = (e.pins & ~(1u << 11)) | vcd_ppi_;
+      e.word = vcd_word_;
+    }
   }
-  if (changed & 0x800) std::fprintf(vcd_, "%u%%\n", (pins >> 11) & 1);
-  if (first || word != vcd_prev_word_) {
-    std::fputc('b', vcd_);
-    for (int b = 15; b >= 0; --b) std::fputc('0' + ((word >> b) & 1), vcd_);
-    std::fputs(" &\n", vcd_);
+}
+
+// Writes the pending half clocks before `until_ps`.
+void RtlCameraPpi::vcd_write(uint64_t until_ps) {
+  size_t n = 0;
+  for (; n < vcd_pending_.size() && vcd_pending_[n].ps < until_ps; ++n) {
+    const uint32_t pins = vcd_pending_[n].pins, word = vcd_pending_[n].word;
+    const uint64_t ps = vcd_pending_[n].ps;
+    if (pins == vcd_prev_ && word == vcd_prev_word_) continue;
+    if (vcd_prev_ == ~0u) std::fputs("$dumpvars\n", vcd_);
+    if (ps != vcd_last_ps_) std::fprintf(vcd_, "#%llu\n", static_cast<unsigned long long>(ps));
+    vcd_last_ps_ = ps;
+    // The first change written carries every signal's value.
+    const bool first = vcd_prev_ == ~0u;
+    const uint32_t changed = first ? ~0u : pins ^ vcd_prev_;
+    if (changed & 1) std::fprintf(vcd_, "%u!\n", pins & 1);
+    if (changed & 2) std::fprintf(vcd_, "%u\"\n", (pins >> 1) & 1);
+    if (changed & 4) std::fprintf(vcd_, "%u#\n", (pins >> 2) & 1);
+    if (changed & 0x7F8) {
+      std::fputc('b', vcd_);
+      for (int b = 7; b >= 0; --b) std::fputc('0' + ((pins >> (3 + b)) & 1), vcd_);
+      std::fputs(" $\n", vcd_);
+    }
+    if (changed & 0x800) std::fprintf(vcd_, "%u%%\n", (pins >> 11) & 1);
+    if (first || word != vcd_prev_word_) {
+      std::fputc('b', vcd_);
+      for (int b = 15; b >= 0; --b) std::fputc('0' + ((word >> b) & 1), vcd_);
+      std::fputs(" &\n", vcd_);
+    }
+    if (first) std::fputs("$end\n", vcd_);
+    vcd_prev_ = pins;
+    vcd_prev_word_ = word;
   }
-  if (first) std::fputs("$end\n", vcd_);
-  vcd_prev_ = pins;
-  vcd_prev_word_ = word;
+  vcd_pending_.erase(vcd_pending_.begin(), vcd_pending_.begin() + long(n));
 }
 
 }  // namespace orgsim::models

@@ -54,7 +54,8 @@ module ov7670_video (
     output logic [7:0] d,
 
     output logic frame_start,  // the pins show the first cycle of a frame
-    output logic line_next     // the next rising edge starts a line in the counters
+    output logic line_next,  // the next rising edge starts a line in the counters
+    output logic pclk_undivided  // PCLK is the (inverted) master clock; not a pin
 );
   localparam int VSYNC_LINES = 3;  // datasheet: VSYNC high for 3 tLINE
   localparam int FIRST_LINE = 20;  // 3 + 17 tLINE before the first HREF
@@ -263,7 +264,7 @@ module ov7670_video (
   // One master clock per byte: PCLK is the inverted master clock, so D
   // changes on its falling edge and is stable at its rising edge
   // (COM10[4] reverses it).
-  wire pclk_undivided = byte_clocks == 12'd1;
+  assign pclk_undivided = byte_clocks == 12'd1;
   assign pclk = (pclk_undivided ? ~clk : pclk_q) ^ c_pclk_rev;
   assign href = href_q ^ c_href_low;
   assign vsync = vsync_q ^ c_vsync_low;

@@ -3,6 +3,15 @@
 // PPI_FS1, VSYNC on PPI_FS2, D7:0 on PPI7:0, PPI15:8 and FS3 unconnected
 // and read as 0). One Verilated model for both keeps the simulation to one
 // evaluation per clock edge (models/rtl/rtl_camera.cc drives it).
+//
+// The PPI samples at PCLK's rising edge (falling with POLC). The sensor's
+// pins change only at rising edges of its master clock, so what the PPI sees
+// at a sample edge is what the pins hold just before the next master edge:
+// here the PPI's logic (rtl/ppi/ppi_rx_core.sv) runs on the master clock,
+// enabled at the master edge that ends the interval holding a sample edge
+// (or at the edge itself, when the sample edge coincides with it), and takes
+// the same values. Both blocks then advance at one clock edge; the samples'
+// times are the wrapper's (docs/rtl.md "Time and synchronisation").
 module cam_ppi (
     input logic clk,        // sensor master clock (XCLK after the DBLV PLL)
     input logic sensor_rst, // sensor timing restart (COM7 reset, power-on)
@@ -41,6 +50,8 @@ module cam_ppi (
     output logic        ft_err,
     output logic        line_end,
     output logic        ppi_frame_start,
+    output logic        ppi_sampled,  // the PPI took a sample at the last edge
+    output logic        pclk_undivided,  // PCLK is the (inverted) master clock
 
     // The pins, for waveforms.
     output logic       pclk,
@@ -76,11 +87,30 @@ module cam_ppi (
       .vsync(vsync),
       .d(d),
       .frame_start(frame_start),
-      .line_next(line_next)
+      .line_next(line_next),
+      .pclk_undivided(pclk_undivided)
   );
 
-  ppi_rx ppi (
-      .ppi_clk(pclk),
+  // The PPI's sample edges: undivided, PCLK toggles within every master
+  // clock, so each master edge closes an interval holding exactly one; a
+  // divided PCLK changes at master edges (from a flop), and a sample edge
+  // there is taken with the values after it, i.e. at the next master edge.
+  wire  sample_level = pclk ^ ppi_control[14];  // before the edge: the level after the last one
+  logic sample_level_q;
+  wire  sample_en = pclk_undivided || (sample_level && !sample_level_q);
+  always_ff @(posedge clk) begin
+    if (ppi_rst) begin
+      sample_level_q <= 1'b0;
+      ppi_sampled <= 1'b0;
+    end else begin
+      sample_level_q <= sample_level;
+      ppi_sampled <= sample_en;
+    end
+  end
+
+  ppi_rx_core ppi (
+      .clk(clk),
+      .sample_en(sample_en),
       .rst(ppi_rst),
       .control(ppi_control),
       .count(ppi_count),

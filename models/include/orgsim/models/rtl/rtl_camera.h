@@ -52,16 +52,26 @@ class RtlCameraPpi : public sc_core::sc_module {
   SC_HAS_PROCESS(RtlCameraPpi);
   void run();
   void restart(const sc_core::sc_time& at);
+  // The PPI's register inputs of a segment (a sensor line), from its first
+  // clock (PORT_EN from the core's write, see run_segment).
+  struct PpiInputs {
+    uint16_t control = 0, count = 0, delay = 0, frame = 0;
+  };
   void set_sensor_inputs();
   void run_segment();
-  void clock_edge(bool rising);
-  void on_sample_edge(bool rising);
+  void apply_ppi_inputs(const PpiInputs& in, bool enabled, bool new_segment);
+  void rising_edge();
+  void falling_edge();
+  void note_sample_phase();
+  void on_sample(uint64_t sample_half);
   void flush_chunk();
   void new_frame();
   void sleep_while_idle();
   sc_core::sc_time time_of(uint64_t half_cycles) const;
   uint64_t cycles_until(const sc_core::sc_time& t) const;
-  void vcd_dump(bool rising);
+  void vcd_pins(uint64_t half);
+  void vcd_ppi_sample(uint64_t half);
+  void vcd_write(uint64_t until_ps);
 
   OvSensor& sensor_;
   Ppi& ppi_;
@@ -85,10 +95,14 @@ class RtlCameraPpi : public sc_core::sc_module {
   const uint8_t* frame_data_ = nullptr;
   uint32_t frame_line_bytes_ = 0, frame_lines_ = 0;
 
-  // PPI side.
-  bool prev_sample_clk_ = false;
-  uint64_t enable_cycle_ = 0;  // PORT_EN reaches the RTL at this clock
-  uint16_t control_ = 0;
+  // PPI side. The RTL evaluates the sample of a PCLK edge at the master
+  // edge that follows it (rtl/top/cam_ppi.sv): `sample_back_` half clocks
+  // before the edge evaluated (1 undivided, 0 when the sample edge is the
+  // master edge itself, 2 divided, a divided PCLK changing at master
+  // edges), as the pins show after the last rising edge.
+  unsigned sample_back_ = 1;
+  PpiInputs segment_;
+  bool segment_enabled_at_end_ = false;  // PORT_EN had reached the segment's last clock
   std::vector<uint8_t> chunk_;
   // The sample edge of the chunk's last word in half clocks of the time
   // base; made a time only when the chunk goes to DMA (or when the time base
@@ -98,9 +112,17 @@ class RtlCameraPpi : public sc_core::sc_module {
   sc_core::sc_time chunk_last_;
   bool refused_ = false;  // the DMA channel took less this segment
 
-  // Waveform.
+  // Waveform. The pins of each half clock wait until the PPI samples of
+  // their time have been evaluated (at most two half clocks later), so that
+  // the PPI's word shows at its sample edge.
+  struct VcdEntry {
+    uint64_t ps;
+    uint32_t pins, word;
+  };
   std::FILE* vcd_ = nullptr;
   sc_core::sc_time vcd_from_, vcd_until_;
+  std::vector<VcdEntry> vcd_pending_;
+  uint32_t vcd_ppi_ = 0, vcd_word_ = 0;  // the PPI's outputs after its last sample
   uint64_t vcd_last_ps_ = ~0ull;
   uint32_t vcd_prev_ = ~0u;
   uint32_t vcd_prev_word_ = ~0u;
