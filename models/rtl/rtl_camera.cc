@@ -8,6 +8,7 @@
 // Verilator's runtime sees SystemC's headers and expects its names global.
 using sc_core::sc_time_stamp;
 #include "Vcam_ppi.h"
+#include "Vcam_ppi___024root.h"
 #include "verilated.h"
 
 namespace orgsim::models {
@@ -40,6 +41,23 @@ enum : uint8_t {
 constexpr uint32_t kFrameLines = 510;
 
 uint32_t clkrc_divider(uint8_t clkrc) { return (clkrc & 0x40) ? 1 : (clkrc & 0x3F) + 1u; }
+
+// Nothing in rtl/top/cam_ppi.sv runs on the master clock's falling edge: an
+// evaluation there only lets Verilator's edge detection see the clock low
+// (and recomputes PCLK, the inverted clock, for the waveform). Verilator
+// 5.006 keeps the clock's last evaluated level in the model's root; setting
+// it is what that evaluation would do, at a fifth of a clock's host time
+// (docs/rtl.md "Speed"). A Verilator with another scheduler has no such
+// member and gets the evaluation.
+template <class Root>
+bool note_clock_low(Root& root) {
+  if constexpr (requires { root.__Vtrigrprev__TOP__clk = 0; }) {
+    root.__Vtrigrprev__TOP__clk = 0;
+    return true;
+  } else {
+    return false;
+  }
+}
 
 }  // namespace
 
@@ -250,8 +268,12 @@ void RtlCameraPpi::rising_edge() {
 
 void RtlCameraPpi::falling_edge() {
   top_->clk = 0;
-  top_->eval();
-  if (vcd_) vcd_pins(2 * cycle_ + 1);
+  if (vcd_) {
+    top_->eval();
+    vcd_pins(2 * cycle_ + 1);
+  } else if (!note_clock_low(*top_->rootp)) {
+    top_->eval();
+  }
 }
 
 // The RTL's PPI inputs; a new segment also resets the DMA side's refusal.

@@ -1,8 +1,9 @@
 // Host cost of the Verilated camera connector alone (docs/rtl.md "Speed"):
 // rtl/top/cam_ppi.sv streaming VGA frames into the PPI as camera_bench
-// programs it, driven as models/rtl/rtl_camera.cc drives it (two eval() per
-// master clock, the picture's bytes on rd_en, the PPI's outputs at its
-// sample edges). Prints CPU time per master clock; under
+// programs it, driven as models/rtl/rtl_camera.cc drives it without a
+// waveform (one eval() per master clock, the falling edge told to Verilator's
+// edge detection; the picture's bytes on rd_en, the PPI's outputs after the
+// edges where it sampled). Prints CPU time per master clock; under
 // `valgrind --tool=callgrind` its instruction count is deterministic.
 //
 // usage: rtl_bench_cam_ppi [FRAMES]   (default 2; 510 x 1568 clocks each)
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "Vcam_ppi.h"
+#include "Vcam_ppi___024root.h"
 #include "verilated.h"
 
 int main(int argc, char** argv) {
@@ -60,31 +62,27 @@ int main(int argc, char** argv) {
   top->ppi_count = 2 * 640 - 1;
   top->ppi_delay = 0;
   top->ppi_frame = kHeight;
-  const bool polc = (control >> 14) & 1;
 
-  bool prev_sample = top->pclk ^ polc;
   uint64_t words = 0, lines = 0, checksum = 0;
   const uint64_t clocks = uint64_t(frames) * 510 * 1568;
   const std::clock_t t0 = std::clock();
   for (uint64_t c = 0; c < clocks; ++c) {
-    for (int rising = 1; rising >= 0; --rising) {
-      top->clk = rising;
-      top->eval();
-      if (rising && top->rd_en) {
-        const unsigned line = top->rd_line, col = top->rd_col;
-        top->rd_data =
-            (line < kHeight && col < kWidthBytes) ? picture[line * kWidthBytes + col] : 0;
+    top->clk = 1;
+    top->eval();
+    if (top->ppi_sampled) {
+      if (top->word_valid) {
+        ++words;
+        checksum = checksum * 31 + top->word;
       }
-      const bool sample = top->pclk ^ polc;
-      if (sample && !prev_sample) {
-        if (top->word_valid) {
-          ++words;
-          checksum = checksum * 31 + top->word;
-        }
-        lines += top->line_end;
-      }
-      prev_sample = sample;
+      lines += top->line_end;
     }
+    if (top->rd_en) {
+      const unsigned line = top->rd_line, col = top->rd_col;
+      top->rd_data = (line < kHeight && col < kWidthBytes) ? picture[line * kWidthBytes + col] : 0;
+    }
+    // As models/rtl/rtl_camera.cc: nothing runs on the falling edge.
+    top->clk = 0;
+    top->rootp->__Vtrigrprev__TOP__clk = 0;
   }
   const double cpu_s = double(std::clock() - t0) / CLOCKS_PER_SEC;
   top->final();
