@@ -66,6 +66,8 @@ module ov7670_video (
   // ---- configuration latched at the frame start ----------------------------
   logic [ 6:0] c_clkrc_div;  // master clocks per pixel clock, 1..64
   logic [ 4:0] c_pclk_div;  // pixel clocks per byte, 1..16
+  logic [11:0] c_byte_half;  // half the master clocks per byte (PCLK high from there)
+  logic        c_pclk_undivided;  // one master clock per byte
   logic [11:0] c_line_clocks;  // pixel clocks per line
   logic [11:0] c_frame_lines;
   logic [11:0] c_href_offset;  // pixel clocks from line start to HREF
@@ -138,7 +140,9 @@ module ov7670_video (
   // The next line's window bookkeeping is local to the counters' block,
   // computed at a line's last clock only (the logic is the same as wires).
   always_ff @(posedge clk) begin : counters
+    logic [ 6:0] clkrc_div;
     logic [ 4:0] pclk_div;
+    logic [11:0] byte_clocks;
     logic [10:0] line_bytes;  // bytes per HREF
     logic [11:0] href_offset;
     logic [11:0] v_next;
@@ -147,10 +151,14 @@ module ov7670_video (
     logic [10:0] dda_sum;
     if (rst || wrap_frame) begin
       // Latch the configuration for the frame that starts.
-      c_clkrc_div <= reg_clkrc[6] ? 7'd1 : 7'(reg_clkrc[5:0]) + 7'd1;
+      clkrc_div = reg_clkrc[6] ? 7'd1 : 7'(reg_clkrc[5:0]) + 7'd1;
+      c_clkrc_div <= clkrc_div;
       // COM14[4]: PCLK divided by 2^COM14[2:0], at most 16.
       pclk_div = !reg_com14[4] ? 5'd1 : (reg_com14[2:0] > 3'd4) ? 5'd16 : 5'd1 << reg_com14[2:0];
       c_pclk_div <= pclk_div;
+      byte_clocks = 12'(pclk_div) * 12'(clkrc_div);
+      c_byte_half <= byte_clocks >> 1;
+      c_pclk_undivided <= byte_clocks == 12'd1;
       c_line_clocks <= {line_tp[10:0], 1'b0};
       c_frame_lines <= frame_lines;
       line_bytes = min11(hwindow({reg_hstart, reg_href[2:0]}, {reg_hstop, reg_href[5:3]},
@@ -223,7 +231,6 @@ module ov7670_video (
   // ---- pins -----------------------------------------------------------------
   logic href_q, vsync_q, pclk_q, frame_start_q;
   // Total master clocks per byte and the position inside it.
-  wire  [11:0] byte_clocks = 12'(c_pclk_div) * 12'(c_clkrc_div);
   wire  [11:0] byte_phase = 12'(pph) * 12'(c_clkrc_div) + 12'(pre);
   always_ff @(posedge clk) begin
     if (rst) begin
@@ -236,7 +243,7 @@ module ov7670_video (
       href_q <= h_active;
       vsync_q <= vcount < 12'(VSYNC_LINES);
       // PCLK falls when a byte starts (D changes) and rises half-way.
-      pclk_q <= byte_phase >= (byte_clocks >> 1) && byte_clocks != 12'd1;
+      pclk_q <= !c_pclk_undivided && byte_phase >= c_byte_half;
       d <= rd_en ? rd_data : (h_active ? d : 8'd0);
       frame_start_q <= pre == 7'd0 && hcount == 12'd0 && vcount == 12'd0;
     end
@@ -264,7 +271,7 @@ module ov7670_video (
   // One master clock per byte: PCLK is the inverted master clock, so D
   // changes on its falling edge and is stable at its rising edge
   // (COM10[4] reverses it).
-  assign pclk_undivided = byte_clocks == 12'd1;
+  assign pclk_undivided = c_pclk_undivided;
   assign pclk = (pclk_undivided ? ~clk : pclk_q) ^ c_pclk_rev;
   assign href = href_q ^ c_href_low;
   assign vsync = vsync_q ^ c_vsync_low;
