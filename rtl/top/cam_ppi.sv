@@ -2,7 +2,7 @@
 // driving the BF537 PPI's receive front end (PCLK on PPI_CLK, HREF on
 // PPI_FS1, VSYNC on PPI_FS2, D7:0 on PPI7:0, PPI15:8 and FS3 unconnected
 // and read as 0). One Verilated model for both keeps the simulation to one
-// evaluation per clock edge (models/rtl/rtl_camera.cc drives it).
+// evaluation per master clock (models/rtl/rtl_camera.cc drives it).
 //
 // The PPI samples at PCLK's rising edge (falling with POLC). The sensor's
 // pins change only at rising edges of its master clock, so what the PPI sees
