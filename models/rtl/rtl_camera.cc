@@ -161,9 +161,11 @@ void RtlCameraPpi::set_sensor_inputs() {
 void RtlCameraPpi::restart(const sc_core::sc_time& at) {
   set_sensor_inputs();
   top_->sensor_rst = 1;
-  // The reset clock takes no time; the PPI's samples of it are ignored.
+  // The reset clock takes no time; the PPI's samples of it are ignored. Its
+  // edge evaluates the sample of the last clock before, in the old time base.
   top_->clk = 1;
   top_->eval();
+  take_ppi_sample();
   note_sample_phase();
   top_->clk = 0;
   top_->eval();
@@ -233,20 +235,21 @@ void RtlCameraPpi::note_sample_phase() {
   sample_back_ = top_->pclk_undivided ? ((top_->pclk ^ polc) & 1 ? 0 : 1) : 2;
 }
 
+// The PPI's outputs after an edge where it sampled; a sample before the
+// time base's clock 0 is of the reset clock, which takes no time (ignored).
+void RtlCameraPpi::take_ppi_sample() {
+  if (!top_->ppi_sampled || 2 * cycle_ < sample_back_) return;
+  const uint64_t sample_half = 2 * cycle_ - sample_back_;
+  if (top_->word_valid | top_->line_end | top_->ovr | top_->ft_err) on_sample(sample_half);
+  if (vcd_) vcd_ppi_sample(sample_half);
+}
+
 void RtlCameraPpi::rising_edge() {
   top_->clk = 1;
   top_->eval();
   // The PPI's sample of the half clock before (or of this edge) first, in
-  // the time base it belongs to; a sample before the time base's clock 0
-  // is of the reset clock, which takes no time (ignored).
-  if (top_->ppi_sampled) {
-    const uint64_t sample_half = 2 * cycle_ - sample_back_;
-    if (2 * cycle_ >= sample_back_ &&
-        (top_->word_valid | top_->line_end | top_->ovr | top_->ft_err)) {
-      on_sample(sample_half);
-    }
-    if (vcd_ && 2 * cycle_ >= sample_back_) vcd_ppi_sample(sample_half);
-  }
+  // the time base it belongs to.
+  take_ppi_sample();
   note_sample_phase();
   if (top_->frame_start) new_frame();
   if (top_->rd_en) {

@@ -63,6 +63,7 @@ class RtlCameraPpi : public sc_core::sc_module {
   void rising_edge();
   void falling_edge();
   void note_sample_phase();
+  void take_ppi_sample();
   void on_sample(uint64_t sample_half);
   void flush_chunk();
   void new_frame();
