@@ -56,6 +56,7 @@ constexpr unsigned HWERR_EXTERN_ADDR = 0x03, HWERR_RAISE_5 = 0x18;
 AccessResult cpu_slow_path(void* context, uint32_t addr, void* data, unsigned size, bool write,
                            uint32_t* cycles) {
   Cpu& cpu = *static_cast<Cpu*>(context);
+  cpu.settle_block();
   if (addr >= kCoreMmrBase) {
     // The virtual environment has no core devices (as the GNU simulator).
     if (!cpu.operating()) return AccessResult::Unmapped;
@@ -103,14 +104,27 @@ Cpu::Cpu(Memory& memory, unsigned decode_cache_bits)
           std::calloc(size_t(1) << std::min(decode_cache_bits, 20u), sizeof(DecodedBundle)))),
       decode_mask_((1u << std::min(decode_cache_bits, 20u)) - 1) {
   if (!decode_cache_) throw std::bad_alloc();
+  // One block slot per 8 decoded bundles, and room for 8 bundles a block.
+  const unsigned block_bits =
+      std::min(decode_cache_bits, 20u) >= 4 ? std::min(decode_cache_bits, 20u) - 3 : 1;
+  block_mask_ = (1u << block_bits) - 1;
+  block_pool_size_ = std::max(8u << block_bits, 2 * kMaxBlockBundles);
+  blocks_.reset(static_cast<Block*>(std::calloc(block_mask_ + 1, sizeof(Block))));
+  block_pool_.reset(static_cast<BlockEntry*>(std::calloc(block_pool_size_, sizeof(BlockEntry))));
+  if (!blocks_ || !block_pool_) throw std::bad_alloc();
   mem.set_slow_path(cpu_slow_path, this);
+  mem.set_code_write_flag(&exit_block_);
   reset(0);
 }
+
+Cpu::~Cpu() { mem.set_code_write_flag(nullptr); }
 
 void Cpu::reset(uint32_t entry) {
   s = CpuState{};
   s.pc = entry;
   decode_cache_gen_ = ~uint64_t(0);
+  ++block_epoch_;
+  blk_entries_ = nullptr;
   s.syscfg = 0x30;
   s.supervisor = true;
   ksp = 0;
@@ -546,6 +560,7 @@ bool Cpu::service_events() {
 void Cpu::raise_interrupt(unsigned ivg) {
   ivg &= 15;
   ilat |= 1u << ivg;
+  exit_block_ = true;
   if (!operating()) return;
   // A device event is taken at once when nothing blocks it; otherwise it
   // stays latched (GNU sim: _cec_raise for a given level).
@@ -569,6 +584,7 @@ void Cpu::clear_interrupt(unsigned ivg) { ilat &= ~(1u << (ivg & 15)); }
 void Cpu::latch(unsigned ivg) {
   if (!operating()) return;  // the virtual environment has no CEC
   ilat |= 1u << ivg;
+  exit_block_ = true;
 }
 
 void Cpu::hardware_error(unsigned cause) {
@@ -1123,9 +1139,272 @@ template <bool kTiming>
   if (timer_running_) tick_timer(delay);
 }
 
+// --- basic blocks -------------------------------------------------------------
+
+// A bundle that must run alone, through run_fast_bundle(): what it does
+// reads or changes state a block fixes for its whole run (system registers
+// such as SYSCFG and CYCLES, the loop registers, the event state, decoded
+// code), or needs the exact time (console and debug output).
+bool Cpu::runs_alone(const DecodedBundle& d) const {
+  constexpr RegMask kFixed = treg_bit(TREG_SYS) | treg_bit(TREG_LOOP);
+  if ((d.timing.reads | d.timing.writes | d.timing.addr_reads) & kFixed) return true;
+  for (unsigned k = 0; k < d.bundle.count; ++k) {
+    switch (d.bundle.slot[k].group) {
+      case Group::ProgCtrl:
+        // NOP, RTS and the jumps and calls through a P register have their
+        // own handlers; the rest (events, IDLE, syncs, RAISE...) runs alone.
+        if (d.x[k].fn == kGroupFallback[unsigned(Group::ProgCtrl)]) return true;
+        break;
+      case Group::Illegal:
+      case Group::CaCTRL:
+      case Group::LoopSetup:
+      case Group::pseudoDEBUG:
+      case Group::pseudoOChar:
+      case Group::pseudodbg_assert: return true;
+      default: break;
+    }
+  }
+  return false;
+}
+
+Cpu::Block& Cpu::refresh_block(Block& b, uint32_t pc) {
+  const bool loop_bottom_inside = s.lb[0] - pc < b.span || s.lb[1] - pc < b.span;
+  if (b.key == pc + 1 && b.epoch == block_epoch_ && b.code_gen == mem.code_generation() &&
+      b.page_gen == mem.page_generation(pc) && !loop_bottom_inside) {
+    b.writes_seen = mem.code_writes();  // code elsewhere was written
+    return b;
+  }
+  if (block_pool_used_ + kMaxBlockBundles > block_pool_size_) {
+    // The pool is full: every block is dropped and built again when run.
+    block_pool_used_ = 0;
+    ++block_epoch_;
+  }
+  b.key = 0;
+  b.count = 0;
+  b.span = 0;
+  b.first = block_pool_used_;
+  // The first bundle is fetched with every check (and faults as it would
+  // when run); the others come from the same page of host memory, which
+  // the same checks let through, so building never faults on them.
+  const DecodedBundle* d = &decode_at(pc);
+  uint32_t at = pc;
+  uint32_t insns = 0;
+  if (d != &uncached_ && !runs_alone(*d)) {
+    for (;;) {
+      BlockEntry& e = block_pool_[b.first + b.count++];
+      for (unsigned k = 0; k < d->bundle.count; ++k) e.x[k] = d->x[k];
+      e.timing = d->timing;
+      e.pc = at;
+      e.len = d->bundle.len;
+      e.count = d->bundle.count;
+      e.parallel = d->bundle.parallel;
+      e.complex = d->bundle.count > 1 || d->timing.flow != Flow::None;
+      for (unsigned k = 0; k < d->bundle.count; ++k) {
+        if (d->x[k].fn == kGroupFallback[unsigned(d->bundle.slot[k].group)]) e.complex = true;
+      }
+      insns += d->bundle.count;
+      e.insns_upto = insns;
+      if (d->timing.flow != Flow::None || at == s.lb[0] || at == s.lb[1] ||
+          b.count == kMaxBlockBundles) {
+        break;
+      }
+      const uint32_t next = at + d->bundle.len;
+      // A bundle is at most 8 bytes: it stays on the page.
+      if ((next >> Memory::kPageBits) != (pc >> Memory::kPageBits) ||
+          (next & (Memory::kPageSize - 1)) > Memory::kPageSize - 8) {
+        break;
+      }
+      d = &decode_at(next);
+      if (d == &uncached_ || runs_alone(*d)) break;
+      at = next;
+    }
+    block_pool_used_ += b.count;
+    b.span = at - pc;
+  }
+  b.key = pc + 1;
+  b.epoch = block_epoch_;
+  b.writes_seen = mem.code_writes();
+  b.code_gen = mem.code_generation();
+  b.page_gen = mem.page_generation(pc);
+  return b;
+}
+
+void Cpu::settle_block() {
+  exit_block_ = true;
+  if (!blk_entries_) return;
+  const unsigned k = blk_index_;
+  const uint64_t bundles = blk_done_ + k;
+  if (bundles == blk_settled_) return;
+  const uint64_t acc = timing_on_ ? blk_acc_ : bundles;
+  const uint64_t cycles = acc - blk_settled_cycles_;
+  const uint64_t insns = blk_done_insns_ + (k ? blk_entries_[k - 1].insns_upto : 0);
+  stats_.bundles += bundles - blk_settled_;
+  stats_.instructions += insns - blk_settled_insns_;
+  stats_.cycles += cycles;
+  if (s.syscfg & SYSCFG_CCEN) s.cycles += cycles;
+  // The block's bound keeps the core timer from expiring before its last
+  // bundle.
+  if (timer_running_) tick_timer(cycles);
+  blk_settled_ = bundles;
+  blk_settled_insns_ = insns;
+  blk_settled_cycles_ = acc;
+}
+
+uint64_t Cpu::abandon_block() {
+  if (!blk_entries_) return 0;
+  settle_block();
+  const uint64_t bundles = blk_done_ + blk_index_;
+  bundle_pc_ = blk_entries_[blk_index_].pc;
+  blk_entries_ = nullptr;
+  blk_settled_ = blk_settled_insns_ = blk_settled_cycles_ = 0;
+  return bundles;
+}
+
+// Runs the bundles of block b back to back, then the blocks that follow it
+// while they are built and valid, as many bundles as the bounds allow: the
+// bundle count (max_bundles), the cycle limit and the core timer's expiry
+// are each reached at the same bundle as one bundle at a time would reach
+// them, and whatever latches an event, asks for a stop or writes into code
+// ends the run after its bundle. Statistics, CYCLES and the core timer are
+// accounted once at the end (settle_block() brings them up to date for
+// whatever looks at them in between).
+template <bool kTiming>
+[[gnu::always_inline]] inline void Cpu::run_blocks(const Block* b, uint64_t& n,
+                                                   uint64_t max_bundles) {
+  uint64_t budget = max_bundles - n;  // bundles this call may run
+  uint64_t bound = cycle_limit_ - stats_.cycles;
+  if (timer_running_) bound = std::min(bound, std::max<uint64_t>(timer_left_, 1));
+  if constexpr (!kTiming) {
+    // Timing off: every bundle of a block takes one cycle.
+    budget = std::min(budget, bound);
+  } else if (mmu_dirty_) [[unlikely]] {
+    timing_.configure_from_mmu(mmu);
+    mmu_dirty_ = false;
+  }
+  branched_ = false;
+  service_excause_ = -1;
+  idle_cycles_ = 0;
+  exit_block_ = false;
+  // What a one-slot bundle of a block leaves as it found it.
+  parallel_ = false;
+  slot_ = 0;
+  disalign_ = false;
+  blk_done_ = 0;
+  blk_done_insns_ = 0;
+  uint64_t done = 0;  // bundles run (of the passes completed), and their instructions
+  uint64_t done_insns = 0;
+  uint64_t acc = 0;  // their cycles (timing on)
+  uint32_t delay = 1;
+  const BlockEntry* last;
+  for (;;) {
+    const BlockEntry* const entries = &block_pool_[b->first];
+    const uint32_t start = entries[0].pc;
+    const uint32_t count = b->count;
+    blk_entries_ = entries;
+    for (;;) {  // passes of this block
+      const uint32_t limit = budget - done < count ? uint32_t(budget - done) : count;
+      unsigned k = 0;
+      for (;;) {
+        const BlockEntry& e = entries[k];
+        blk_index_ = k;
+        s.pc = e.pc;
+        if constexpr (kTiming) access_count_ = 0;
+        if (!e.complex) [[likely]] {
+          e.x[0].fn(*this, e.x[0]);
+        } else {
+          cur_len_ = e.len;
+          parallel_ = e.parallel;
+          cur_insn_ = &e.x[0].insn;
+          e.x[0].fn(*this, e.x[0]);
+          for (unsigned j = 1; j < e.count; ++j) {
+            slot_ = j;
+            cur_insn_ = &e.x[j].insn;
+            e.x[j].fn(*this, e.x[j]);
+          }
+          if (pending_count_) commit();
+          parallel_ = false;
+          slot_ = 0;
+          disalign_ = false;
+        }
+        ++k;
+        if constexpr (kTiming) {
+          if (mmu_dirty_) [[unlikely]] {  // a core MMR write of this bundle
+            timing_.configure_from_mmu(mmu);
+            mmu_dirty_ = false;
+          }
+          delay = timing_.retire(e.timing, e.pc, e.len, branched_, accesses_, access_count_);
+          acc += delay;
+          blk_acc_ = acc;
+          if (acc >= bound) [[unlikely]]
+            break;
+        }
+        if (exit_block_ || k >= limit) [[unlikely]]
+          break;
+      }
+      last = &entries[k - 1];
+      if (last->pc != s.lb[0] && last->pc != s.lb[1]) [[likely]] {
+        s.pc = branched_ ? next_pc_ : last->pc + last->len;
+      } else {
+        finish_bundle(last->pc, last->len);
+      }
+      done += k;
+      done_insns += last->insns_upto;
+      if (k != count || exit_block_ || service_excause_ >= 0 || done >= budget ||
+          (kTiming && acc >= bound)) [[unlikely]] {
+        goto finished;
+      }
+      blk_done_ = done;
+      blk_done_insns_ = done_insns;
+      branched_ = false;
+      if (s.pc != start) break;
+    }
+    // Chain to the block at the next PC when it is built and still valid.
+    b = valid_block(s.pc);
+    if (!b) break;
+  }
+finished:
+  // Events entered while the last bundle ran (from the platform) add their
+  // cycles to it, as they do to a bundle run alone.
+  uint64_t cycles = (kTiming ? acc : done) + event_cycles_;
+  cycle_delay = delay + event_cycles_;
+  event_cycles_ = 0;
+  uint64_t bundles = done;
+  uint64_t insns = done_insns;
+  if (blk_settled_) [[unlikely]] {
+    cycles -= blk_settled_cycles_;
+    bundles -= blk_settled_;
+    insns -= blk_settled_insns_;
+    blk_settled_ = blk_settled_insns_ = blk_settled_cycles_ = 0;
+  }
+  stats_.bundles += bundles;
+  stats_.instructions += insns;
+  stats_.cycles += cycles;
+  if (s.syscfg & SYSCFG_CCEN) s.cycles += cycles;
+  blk_entries_ = nullptr;
+  n += done - 1;
+  if (service_excause_ >= 0) [[unlikely]] {
+    const uint32_t after = s.pc;
+    s.pc = last->pc;
+    take_exception(uint8_t(service_excause_), after);
+  }
+  if (timer_running_) tick_timer(cycles);
+  ++n;
+}
+
 template <bool kTiming>
 void Cpu::run_fast_bundles(uint64_t& n, uint64_t max_bundles) {
   do {
+    const uint32_t pc = s.pc;
+    bundle_pc_ = pc;
+    // Misaligned PCs, instruction CPLBs (which check every fetch) and event
+    // cycles still to be charged to the next bundle take the one-bundle path.
+    if (!((pc & 1) | event_cycles_ | uint32_t(fetch_checks_needed()))) [[likely]] {
+      const Block& b = block_at(pc);
+      if (b.count) [[likely]] {
+        run_blocks<kTiming>(&b, n, max_bundles);
+        continue;
+      }
+    }
     run_fast_bundle<kTiming>();
     ++n;
   } while (n < max_bundles && !needs_slow_step_fast());
@@ -1215,14 +1494,14 @@ StopReason Cpu::run_loop(uint64_t max_bundles) {
         } while (n < max_bundles && !needs_slow_step());
       }
     } catch (const CpuTrap& trap) {
-      ++n;
+      n += abandon_block() + 1;
       const StopReason r = trap_taken(trap, bundle_pc_);
       if (r != StopReason::None) {
         result = r;
         break;
       }
     } catch (const CpuStop& stop) {
-      ++n;
+      n += abandon_block() + 1;
       pending_count_ = 0;
       exit_code_ = stop.exit_code;
       result = stop.reason;

@@ -41,6 +41,7 @@ void Memory::note_external_write(uint32_t addr, uint32_t len) {
     if (code_pages_[page]) {
       ++page_gen_[page];
       ++code_writes_;
+      notify_code_write();
     }
   }
 }

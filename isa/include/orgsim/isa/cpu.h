@@ -102,6 +102,9 @@ class Cpu {
   // (fuzzing, unit tests) may take a small table.
   static constexpr unsigned kDefaultDecodeCacheBits = 15;
   explicit Cpu(Memory& memory, unsigned decode_cache_bits = kDefaultDecodeCacheBits);
+  ~Cpu();
+  Cpu(const Cpu&) = delete;
+  Cpu& operator=(const Cpu&) = delete;
 
   CpuState& state() { return s; }
   const CpuState& state() const { return s; }
@@ -112,6 +115,7 @@ class Cpu {
   void set_environment(Environment env) {
     env_ = env;
     decode_cache_gen_ = ~uint64_t(0);  // the fetch checks differ
+    ++block_epoch_;
   }
   Environment environment() const { return env_; }
   bool operating() const { return env_ == Environment::Operating; }
@@ -133,7 +137,10 @@ class Cpu {
   StopReason step();
   int exit_code() const { return exit_code_; }
   const std::string& stop_message() const { return stop_message_; }
-  void request_stop() { stop_requested_ = true; }
+  void request_stop() {
+    stop_requested_ = true;
+    exit_block_ = true;
+  }
   // EXCAUSE and PC of the exception behind a Fault stop.
   uint8_t fault_excause() const { return fault_excause_; }
   uint32_t fault_pc() const { return fault_pc_; }
@@ -306,6 +313,12 @@ class Cpu {
   // Core clocks the last bundle took; the core timer and CYCLES advance by it.
   uint32_t cycle_delay = 1;
 
+  // Brings stats(), CYCLES and the core timer up to the start of the bundle
+  // in flight when it runs inside a basic block (which accounts them once at
+  // its end), and ends the block after this bundle: for accesses that leave
+  // the core (MMRs, the platform) and may look at the time or raise events.
+  void settle_block();
+
   // Core MMR block (0xFFE00000 and up); false for an invalid access.
   bool core_mmr_access(uint32_t addr, void* data, unsigned size, bool write);
 
@@ -399,6 +412,83 @@ class Cpu {
       d.x[k].fn(*this, d.x[k]);
     }
   }
+  // --- basic blocks (docs/performance.md, "Basic blocks") ---------------
+  // A straight-line run of decoded bundles on one page, ending at a flow
+  // change, a hardware-loop bottom (as LB0/LB1 were when it was built) or
+  // before a bundle that must run alone (system registers, loop set-up,
+  // events, cache control). The fast loop validates it once and runs its
+  // handlers back to back, accounting statistics, CYCLES and the core timer
+  // once at its end.
+  static constexpr unsigned kMaxBlockBundles = 64;
+  struct BlockEntry {
+    FastInsn x[3];
+    BundleTiming timing;
+    uint32_t pc;
+    uint32_t insns_upto;  // instructions of the block up to and including this bundle
+    uint8_t len, count;
+    bool parallel;
+    // Needs the bundle context (length, parallel flag, slot, current slot)
+    // and the write queue: a parallel bundle, a group routine, a flow
+    // change. The other bundles are one direct handler.
+    bool complex;
+  };
+  struct Block {
+    uint32_t key;          // pc + 1; 0: empty
+    uint32_t epoch;        // block_epoch_ when built
+    uint64_t writes_seen;  // Memory::code_writes() when last validated
+    uint64_t code_gen;     // Memory::code_generation() when built
+    uint32_t page_gen;     // of its page when built
+    uint32_t span;         // pc of its last bundle - pc of its first
+    uint32_t first;        // its first entry in block_pool_
+    uint32_t count;        // bundles; 0: the bundle at pc runs alone (run_fast_bundle)
+  };
+  // The block at pc when it is built and valid as it stands: none of its
+  // code written since it was validated, and no loop bottom inside it (at
+  // its last bundle is fine), which needs a shorter block.
+  bool block_valid(const Block& b, uint32_t pc) const {
+    return b.key == pc + 1 && b.writes_seen == mem.code_writes() && b.epoch == block_epoch_ &&
+           s.lb[0] - pc >= b.span && s.lb[1] - pc >= b.span;
+  }
+  Block& block_at(uint32_t pc) {
+    Block& b = blocks_[(pc >> 1) & block_mask_];
+    if (block_valid(b, pc)) [[likely]]
+      return b;
+    return refresh_block(b, pc);
+  }
+  // A block to chain to: valid and more than a bundle that runs alone.
+  const Block* valid_block(uint32_t pc) const {
+    const Block& b = blocks_[(pc >> 1) & block_mask_];
+    return block_valid(b, pc) && b.count ? &b : nullptr;
+  }
+  Block& refresh_block(Block& b, uint32_t pc);
+  bool runs_alone(const DecodedBundle& d) const;
+  template <bool kTiming>
+  void run_blocks(const Block* b, uint64_t& n, uint64_t max_bundles);
+  // A bundle of the block in flight trapped or stopped: accounts the ones
+  // before it, points bundle_pc_ at it and returns how many there were.
+  uint64_t abandon_block();
+  struct FreeDeleter {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<Block[], FreeDeleter> blocks_;
+  std::unique_ptr<BlockEntry[], FreeDeleter> block_pool_;
+  uint32_t block_mask_ = 0;
+  uint32_t block_pool_size_ = 0;
+  uint32_t block_pool_used_ = 0;
+  uint32_t block_epoch_ = 1;
+  // The block in flight: its entries, the bundle executing, the cycles of
+  // the bundles before it (timing on) and what settle_block() accounted.
+  // A block may run several passes (a loop); blk_done_ and blk_done_insns_
+  // count the bundles and instructions of the passes completed.
+  const BlockEntry* blk_entries_ = nullptr;
+  unsigned blk_index_ = 0;
+  uint64_t blk_done_ = 0, blk_done_insns_ = 0;
+  uint64_t blk_acc_ = 0;
+  uint64_t blk_settled_ = 0, blk_settled_insns_ = 0, blk_settled_cycles_ = 0;
+  // Set by whatever must end the block after the current bundle: an access
+  // leaving the core, an event latched, a stop request, a write into code.
+  bool exit_block_ = false;
+
   // Fetch, execute and retire one bundle (no event is taken here).
   template <bool kSingleStep, bool kFast>
   void run_bundle();
@@ -423,9 +513,6 @@ class Cpu {
   void run_fast_bundles(uint64_t& n, uint64_t max_bundles);
   StopReason trap_taken(const CpuTrap& trap, uint32_t pc);
   void account_bundle(const Bundle& b);
-  struct FreeDeleter {
-    void operator()(void* p) const { std::free(p); }
-  };
   std::unique_ptr<DecodedBundle[], FreeDeleter> decode_cache_;
   DecodedBundle uncached_{};  // for bundles the cache cannot hold
   uint64_t decode_cache_gen_ = ~uint64_t(0);

@@ -85,7 +85,11 @@ class Memory {
   void invalidate_code() {
     ++code_generation_;
     ++code_writes_;
+    notify_code_write();
   }
+  // A flag set on every write into decoded code (the core's basic block in
+  // flight must end after the bundle that made it).
+  void set_code_write_flag(bool* flag) { code_write_flag_ = flag; }
   // Other bus masters (DMA, a debugger) that write RAM through their own host
   // pointers must report it, or stale decoded code could run.
   void note_external_write(uint32_t addr, uint32_t len);
@@ -98,7 +102,11 @@ class Memory {
     if (off < r.hi && off + size > r.lo) {
       ++page_gen_[addr >> kPageBits];
       ++code_writes_;
+      notify_code_write();
     }
+  }
+  void notify_code_write() {
+    if (code_write_flag_) *code_write_flag_ = true;
   }
 
   // The page tables are 21 MB of zeros: calloc lets the OS supply zero pages
@@ -121,6 +129,7 @@ class Memory {
   SlowAccessFn slow_fn_ = nullptr;
   void* slow_context_ = nullptr;
   uint64_t code_generation_ = 0;
+  bool* code_write_flag_ = nullptr;
 };
 
 }  // namespace orgsim::isa
