@@ -6,6 +6,7 @@
 #include <new>
 
 #include "exec.h"
+#include "timing_fast.h"
 #include "timing_params.h"
 
 namespace orgsim::isa {
@@ -1194,6 +1195,7 @@ Cpu::Block& Cpu::refresh_block(Block& b, uint32_t pc) {
       BlockEntry& e = block_pool_[b.first + b.count++];
       for (unsigned k = 0; k < d->bundle.count; ++k) e.x[k] = d->x[k];
       e.timing = d->timing;
+      e.retire_kind = TimingModel::retire_kind(d->timing);
       e.pc = at;
       e.len = d->bundle.len;
       e.count = d->bundle.count;
@@ -1332,7 +1334,8 @@ template <bool kTiming>
             timing_.configure_from_mmu(mmu);
             mmu_dirty_ = false;
           }
-          delay = timing_.retire(e.timing, e.pc, e.len, branched_, accesses_, access_count_);
+          delay = timing_.retire_as(e.retire_kind, e.timing, e.pc, e.len, branched_, accesses_,
+                                    access_count_);
           acc += delay;
           blk_acc_ = acc;
           if (acc >= bound) [[unlikely]]

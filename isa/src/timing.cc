@@ -72,6 +72,23 @@ BundleTiming bundle_timing(const Bundle& b) {
   return t;
 }
 
+TimingModel::RetireKind TimingModel::retire_kind(const BundleTiming& t) {
+  if (t.simple) return RetireKind::Simple;
+  if (t.late_addr_writes | t.mac_writes) return RetireKind::Full;
+  // Loads are left to retire_full(): streams through arrays rarely hit the
+  // last data-cache line, and the failed test cost more than the hits saved.
+  if (t.flow == Flow::None || t.load_writes) return RetireKind::Full;
+  switch (t.flow) {
+    case Flow::CondBranch: return RetireKind::CondBranch;
+    case Flow::Jump:
+    case Flow::IndirectJump:
+    case Flow::Call:
+    case Flow::IndirectCall:
+    case Flow::Return: return RetireKind::Flow;
+    default: return RetireKind::Full;
+  }
+}
+
 TimingModel::TimingModel() {
   icache_.configure(bf537_icache_geometry());
   dcache_[0].configure(bf537_dcache_bank_geometry());

@@ -426,6 +426,7 @@ class Cpu {
     uint32_t pc;
     uint32_t insns_upto;  // instructions of the block up to and including this bundle
     uint8_t len, count;
+    TimingModel::RetireKind retire_kind;
     bool parallel;
     // Needs the bundle context (length, parallel flag, slot, current slot)
     // and the write queue: a parallel bundle, a group routine, a flow

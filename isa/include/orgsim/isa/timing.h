@@ -84,7 +84,10 @@ class TimingModel {
 
   TimingModel();
   void reset();
-  void set_cache_mode(CacheMode m) { mode_ = m; }
+  void set_cache_mode(CacheMode m) {
+    mode_ = m;
+    last_dline_ = kNoLine;  // its policy may differ now
+  }
   CacheMode cache_mode() const { return mode_; }
   void set_external(const ExternalTiming& e) { external_ = e; }
   ExtMemoryModel& ext_memory() { return ext_; }
@@ -109,6 +112,21 @@ class TimingModel {
   }
   uint32_t retire_full(const BundleTiming& t, uint32_t pc, unsigned len, bool branched,
                        const DataAccess* accesses, unsigned count);
+  // The path retire_as() takes a bundle by, chosen once from its static
+  // facts (a basic block keeps it with the bundle): each handles the common
+  // dynamic case of its kind inline (no register to wait for, the same
+  // fetch block, a store to L1 or to the last data-cache line) exactly as retire_full()
+  // would, and leaves every other case to retire_full().
+  enum class RetireKind : uint8_t {
+    Full,        // anything else
+    Simple,      // BundleTiming::simple: no access, or one store
+    CondBranch,  // IF CC JUMP, nothing late
+    Flow,        // JUMP, CALL, RTS (immediate or through a register), nothing late
+  };
+  static RetireKind retire_kind(const BundleTiming& t);
+  // retire() for a bundle of kind `kind` (src/timing_fast.h).
+  inline uint32_t retire_as(RetireKind kind, const BundleTiming& t, uint32_t pc, unsigned len,
+                            bool branched, const DataAccess* accesses, unsigned count);
   // Costs charged outside a bundle.
   void charge(Stall cause, uint64_t cycles) {
     stats_.stall[unsigned(cause)] += cycles;
@@ -128,6 +146,7 @@ class TimingModel {
   uint64_t hazard_wait(const BundleTiming& t, RegMask waiting, uint64_t start);
   void note_late_results(const BundleTiming& t, uint64_t end);
   uint32_t memory_stalls(const DataAccess* accesses, unsigned count, uint64_t end);
+  inline bool store_costs_nothing(const DataAccess& a);
   uint32_t data_stall(const DataAccess& a);
   uint32_t bank_conflicts(const DataAccess* accesses, unsigned count);
   uint32_t l1_subbank(uint32_t addr);

@@ -1,0 +1,66 @@
+// TimingModel::retire_as(), for the fast engine's basic blocks (cpu.cc):
+// the common cases of each kind of bundle, inline, computing what
+// retire_full() computes for them step for step (timing.cc).
+#pragma once
+
+#include "orgsim/isa/timing.h"
+#include "timing_params.h"
+
+namespace orgsim::isa {
+
+// A store data_stall() would charge nothing and change nothing for but the
+// hit count: every store at or above L1 data (posted to system MMRs), one a
+// platform reported, and one to the data-cache line the last cached access
+// used once it is dirty (resident, the most recent in its set, and only a
+// write-back line gets dirty). The same line has the same bank (an address
+// bit above the line offset) and policy (the CPLBs, which reset last_dline_).
+bool TimingModel::store_costs_nothing(const DataAccess& a) {
+  if (a.addr >= timing::kL1DataBankA || a.platform_cycles) return true;
+  if ((a.addr & ~31u) != (last_dline_ & ~31u) || !last_dline_dirty_) return false;
+  dcache_[last_dline_ & 1].count_hit(true);
+  return true;
+}
+
+[[gnu::always_inline]] inline uint32_t TimingModel::retire_as(RetireKind kind,
+                                                              const BundleTiming& t, uint32_t pc,
+                                                              unsigned len, bool branched,
+                                                              const DataAccess* accesses,
+                                                              unsigned count) {
+  if (kind != RetireKind::Full && !((t.reads | t.addr_reads) & pending_) &&
+      (pc & fetch_block_mask_) == last_fetch_block_ &&
+      ((pc + len - 1) & fetch_block_mask_) == last_fetch_block_) {
+    switch (kind) {
+      case RetireKind::Simple:
+        if (branched || count > 1) break;
+        if (count == 1 && !(accesses[0].write && store_costs_nothing(accesses[0]))) break;
+        ++stats_.bundles;
+        ++now_;
+        pending_ &= ~t.writes;
+        return 1;
+      case RetireKind::CondBranch: {
+        if (count) break;
+        ++stats_.bundles;
+        const unsigned extra = timing::branch_cycles(t.predicted, branched) - 1;
+        stats_.stall[unsigned(Stall::Flow)] += extra;
+        stats_.stall[unsigned(Stall::Multicycle)] += t.cycles - 1;
+        const uint32_t cycles = 1 + extra + (t.cycles - 1u);
+        if (branched) last_fetch_block_ = 1;
+        pending_ &= ~t.writes;
+        now_ += cycles;
+        return cycles;
+      }
+      case RetireKind::Flow:
+        if (count) break;
+        ++stats_.bundles;
+        stats_.stall[unsigned(Stall::Flow)] += t.cycles - 1u;
+        if (branched) last_fetch_block_ = 1;
+        pending_ &= ~t.writes;
+        now_ += t.cycles;
+        return t.cycles;
+      default: break;
+    }
+  }
+  return retire_full(t, pc, len, branched, accesses, count);
+}
+
+}  // namespace orgsim::isa
