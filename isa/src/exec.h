@@ -42,6 +42,7 @@ FastInsn select_fast(const Insn& insn, bool parallel, unsigned slot, uint32_t pc
 // bundle has one slot.
 FastFn select_dsp32shiftimm_fast(const Insn& insn, bool direct, FastInsn& x);
 FastFn select_dsp32mult_fast(const Insn& insn, bool direct, FastInsn& x);  // sem_dsp_mac.cc
+FastFn select_dsp32alu_fast(const Insn& insn, bool direct, FastInsn& x);   // sem_dsp_alu.cc
 // The dsp32mac encoding of MNOP (no unit in use), which does nothing.
 bool is_mnop(const Insn& insn);
 

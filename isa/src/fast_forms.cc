@@ -582,6 +582,7 @@ FastInsn select_fast(const Insn& insn, bool parallel, unsigned slot, uint32_t pc
   if (!fn && !parallel) fn = select_alone(insn, pc, x);
   if (!fn && insn.group == Group::dsp32shiftimm) fn = select_dsp32shiftimm_fast(insn, !parallel, x);
   if (!fn && insn.group == Group::dsp32mult) fn = select_dsp32mult_fast(insn, !parallel, x);
+  if (!fn && insn.group == Group::dsp32alu) fn = select_dsp32alu_fast(insn, !parallel, x);
   // MNOP and NOP do nothing in any slot (their routines check nothing).
   if (!fn && insn.group == Group::dsp32mac && is_mnop(insn)) fn = nop;
   if (!fn && insn.group == Group::ProgCtrl && insn.iw0 == 0x0000) fn = nop;

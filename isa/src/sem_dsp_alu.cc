@@ -610,7 +610,70 @@ void bytepack_unpack(Cpu& cpu, const AluFields& f) {
   disable_align_exception(cpu);
 }
 
+// The fast engine's forms of vector_addsub and of addsub32's single add or
+// subtract (fast_forms.cc): a = Rd, b = Rs, c = Rt, d = the x (swap) bit.
+template <bool kDirect, unsigned kAop, bool kSat>
+void fast_vector_addsub(Cpu& cpu, const FastInsn& x) {
+  const uint32_t a = cpu.s.dpreg[x.b], b = cpu.s.dpreg[x.c];
+  Lane16 hi, lo;
+  const uint32_t t0 = (kAop & 2) ? sub16(a >> 16, b >> 16, kSat, kScaleNone, hi)
+                                 : add16(a >> 16, b >> 16, kSat, kScaleNone, hi);
+  const uint32_t t1 =
+      (kAop & 1) ? sub16(a, b, kSat, kScaleNone, lo) : add16(a, b, kSat, kScaleNone, lo);
+  Astat& st = cpu.s.astat;
+  st.ac1 = hi.carry;
+  set_ac0(st, lo.carry);
+  st.az = hi.zero | lo.zero;
+  st.an = hi.neg | lo.neg;
+  set_v_sticky(st, hi.ovf | lo.ovf);
+  cpu.write_reg<kDirect>(cpu.s.dpreg[x.a], x.d ? (t1 << 16 | t0) : (t0 << 16 | t1));
+}
+
+template <bool kDirect, bool kSub, bool kSat>
+void fast_addsub32(Cpu& cpu, const FastInsn& x) {
+  const uint32_t a = cpu.s.dpreg[x.b], b = cpu.s.dpreg[x.c];
+  Astat& st = cpu.s.astat;
+  cpu.write_reg<kDirect>(cpu.s.dpreg[x.a],
+                         kSub ? sub32(st, a, b, true, kSat, false) : add32(st, a, b, true, kSat));
+}
+
+template <bool kDirect>
+FastFn vector_addsub_fn(unsigned aop, bool sat) {
+  static constexpr FastFn kForms[2][4] = {
+      {fast_vector_addsub<kDirect, 0, false>, fast_vector_addsub<kDirect, 1, false>,
+       fast_vector_addsub<kDirect, 2, false>, fast_vector_addsub<kDirect, 3, false>},
+      {fast_vector_addsub<kDirect, 0, true>, fast_vector_addsub<kDirect, 1, true>,
+       fast_vector_addsub<kDirect, 2, true>, fast_vector_addsub<kDirect, 3, true>}};
+  return kForms[sat][aop];
+}
+
+template <bool kDirect>
+FastFn addsub32_fn(bool sub, bool sat) {
+  static constexpr FastFn kForms[2][2] = {
+      {fast_addsub32<kDirect, false, false>, fast_addsub32<kDirect, false, true>},
+      {fast_addsub32<kDirect, true, false>, fast_addsub32<kDirect, true, true>}};
+  return kForms[sub][sat];
+}
+
 }  // namespace
+
+FastFn select_dsp32alu_fast(const Insn& insn, bool direct, FastInsn& x) {
+  const uint16_t iw0 = insn.iw0, iw1 = insn.iw1;
+  const unsigned aopcde = field(iw0, 0, 5), HL = field(iw0, 5, 1), aop = field(iw1, 14, 2);
+  const bool sat = field(iw1, 13, 1), xbit = field(iw1, 12, 1);
+  x.a = uint8_t(field(iw1, 9, 3));
+  x.b = uint8_t(field(iw1, 3, 3));
+  x.c = uint8_t(field(iw1, 0, 3));
+  x.d = uint8_t(xbit);
+  // exec_dsp32alu's paths to vector_addsub and to addsub32's aop 0 and 1.
+  if (aopcde == 0 && HL == 0) {
+    return direct ? vector_addsub_fn<true>(aop, sat) : vector_addsub_fn<false>(aop, sat);
+  }
+  if (aopcde == 4 && !xbit && HL == 0 && aop <= 1) {
+    return direct ? addsub32_fn<true>(aop == 1, sat) : addsub32_fn<false>(aop == 1, sat);
+  }
+  return nullptr;
+}
 
 void exec_dsp32alu(Cpu& cpu, const Insn& insn) {
   const uint16_t iw0 = insn.iw0, iw1 = insn.iw1;

@@ -585,10 +585,91 @@ void fast_shift32_imm(Cpu& cpu, const FastInsn& x) {
   cpu.write_reg<kDirect>(cpu.s.dpreg[x.a], r);
 }
 
+// The fast engine's forms of shift_half_imm, one per branch of it: a = Rd,
+// b = Rs, c = 1 for Rs.H, d = 1 for Rd.H, imm = the magnitude the branch
+// uses (immag or newimmag).
+enum HalfShift : unsigned {
+  kHalfAshiftLeft,           // sop 0, >>> by 17..31: a left shift by 32 - n
+  kHalfAshiftRight,          // sop 0, sop 1 with bit 8 and a magnitude up to 16
+  kHalfShiftLeftSat,         // sop 1, << (S)
+  kHalfShiftLeftSatByRight,  // sop 1 with bit 8, magnitude above 16
+  kHalfLshiftRight,          // sop 2 with bit 8
+  kHalfLshiftLeft,           // sop 2, <<
+};
+
+template <bool kDirect, HalfShift kForm>
+void fast_shift_half_imm(Cpu& cpu, const FastInsn& x) {
+  Astat& a = cpu.s.astat;
+  const uint32_t in = (cpu.s.dpreg[x.b] >> (x.c ? 16 : 0)) & 0xFFFF;
+  const unsigned n = x.imm;
+  uint32_t r;
+  if constexpr (kForm == kHalfAshiftLeft) {
+    r = uint32_t(lshift(a, in, 16 - (n & 0xF), 16, false, true));
+    sign_change_overflow(a, in, r, 16);
+  } else if constexpr (kForm == kHalfAshiftRight) {
+    r = uint32_t(ashiftrt(a, in, n, 16));
+  } else if constexpr (kForm == kHalfShiftLeftSat) {
+    r = uint32_t(lshift(a, in, n, 16, true, true));
+  } else if constexpr (kForm == kHalfShiftLeftSatByRight) {
+    const unsigned sh = 32 - n;
+    const uint32_t shifted = (in << sh) & 0xFFFF;
+    if ((shifted & 0x8000) != (in & 0x8000)) {
+      r = (in & 0x8000) ? 0x8000 : 0x7FFF;
+      set_v_sticky(a, true);
+    } else {
+      r = shifted;
+      set_v(a, false);
+    }
+    a.az = r == 0;
+    a.an = (r >> 15) & 1;
+  } else if constexpr (kForm == kHalfLshiftRight) {
+    r = uint32_t(lshiftrt(a, in, n, 16));
+  } else {
+    r = uint32_t(lshift(a, in, n, 16, false, true));
+  }
+  cpu.write_dreg_half<kDirect>(x.a, x.d, uint16_t(r));
+}
+
+template <bool kDirect>
+FastFn shift_half_imm_fn(HalfShift form) {
+  static constexpr FastFn kForms[6] = {fast_shift_half_imm<kDirect, kHalfAshiftLeft>,
+                                       fast_shift_half_imm<kDirect, kHalfAshiftRight>,
+                                       fast_shift_half_imm<kDirect, kHalfShiftLeftSat>,
+                                       fast_shift_half_imm<kDirect, kHalfShiftLeftSatByRight>,
+                                       fast_shift_half_imm<kDirect, kHalfLshiftRight>,
+                                       fast_shift_half_imm<kDirect, kHalfLshiftLeft>};
+  return kForms[form];
+}
+
 }  // namespace
 
 FastFn select_dsp32shiftimm_fast(const Insn& insn, bool direct, FastInsn& x) {
   const ShiftFields f = shift_fields(insn);
+  if (f.sopcde == 0) {
+    // exec_dsp32shiftimm's path to shift_half_imm (sop 3 is illegal there).
+    const unsigned immag = field(insn.iw1, 3, 6);
+    const unsigned newimmag = (64 - immag) & 0x3F;
+    const bool bit8 = field(insn.iw1, 8, 1);
+    HalfShift form;
+    if (f.sop == 0) {
+      form = newimmag > 16 ? kHalfAshiftLeft : kHalfAshiftRight;
+    } else if (f.sop == 1 && !bit8) {
+      form = kHalfShiftLeftSat;
+    } else if (f.sop == 1) {
+      form = newimmag > 16 ? kHalfShiftLeftSatByRight : kHalfAshiftRight;
+    } else if (f.sop == 2) {
+      form = bit8 ? kHalfLshiftRight : kHalfLshiftLeft;
+    } else {
+      return nullptr;
+    }
+    const bool uses_immag = form == kHalfShiftLeftSat || form == kHalfLshiftLeft;
+    x.a = uint8_t(f.dst0);
+    x.b = uint8_t(f.src1);
+    x.c = uint8_t(f.HLs & 1);
+    x.d = uint8_t((f.HLs & 2) ? 1 : 0);
+    x.imm = uses_immag ? immag : newimmag;
+    return direct ? shift_half_imm_fn<true>(form) : shift_half_imm_fn<false>(form);
+  }
   // exec_dsp32shiftimm's path to shift32_imm.
   if (f.sopcde != 2 || f.HLs != 0) return nullptr;
   const unsigned immag = field(insn.iw1, 3, 6);
