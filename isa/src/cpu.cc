@@ -118,7 +118,10 @@ Cpu::Cpu(Memory& memory, unsigned decode_cache_bits)
   reset(0);
 }
 
-Cpu::~Cpu() { mem.set_code_write_flag(nullptr); }
+Cpu::~Cpu() {
+  // A newer core on the same memory keeps its own flag.
+  if (mem.code_write_flag() == &exit_block_) mem.set_code_write_flag(nullptr);
+}
 
 void Cpu::reset(uint32_t entry) {
   s = CpuState{};
@@ -1345,10 +1348,19 @@ template <bool kTiming>
           break;
       }
       last = &entries[k - 1];
-      if (last->pc != s.lb[0] && last->pc != s.lb[1]) [[likely]] {
-        s.pc = branched_ ? next_pc_ : last->pc + last->len;
+      const uint32_t last_pc = last->pc;
+      if (last_pc != s.lb[0] && last_pc != s.lb[1]) [[likely]] {
+        s.pc = branched_ ? next_pc_ : last_pc + last->len;
+      } else if (!branched_ && last_pc != s.lb[0] && s.lc[1] > 1) {
+        // The bottom of loop 1 alone, which runs again: finish_bundle()'s
+        // result without the call.
+        --s.lc[1];
+        s.pc = s.lt[1];
+      } else if (!branched_ && last_pc != s.lb[1] && s.lc[0] > 1) {
+        --s.lc[0];
+        s.pc = s.lt[0];
       } else {
-        finish_bundle(last->pc, last->len);
+        finish_bundle(last_pc, last->len);
       }
       done += k;
       done_insns += last->insns_upto;

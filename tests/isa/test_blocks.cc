@@ -203,6 +203,39 @@ TEST(Blocks, BundleAndCycleLimitsInsideBlocksStopWhereOneBundleAtATimeStops) {
   }
 }
 
+// Nested hardware loops, with separate bottoms and with one bottom shared
+// (both counters count down there), run from blocks as one bundle at a
+// time runs them.
+TEST(Blocks, NestedLoopsWithSeparateAndSharedBottoms) {
+  const std::string src = R"(
+    R0 = 0; R1 = 0; R2 = 0;
+    P0 = 5; P1 = 3;
+    LSETUP (1f, 4f) LC1 = P0;
+1:  R1 += 1;
+    LSETUP (2f, 3f) LC0 = P1;
+2:  R0 += 1;
+3:  R0 += 2;
+4:  R1 += 3;
+    P0 = 4; P1 = 6;
+    LSETUP (5f, 6f) LC1 = P0;
+5:  R2 += 1;
+    LSETUP (6f, 6f) LC0 = P1;
+6:  R2 += 5;
+)";
+  for (bool timing : {false, true}) {
+    SCOPED_TRACE("timing " + std::to_string(timing));
+    const std::vector<uint8_t> code = Machine::program(src, kSdramCode);
+    Machine r(Engine::Reference, timing), f(Engine::Fast, timing);
+    r.load(code);
+    f.load(code);
+    ASSERT_EQ(r.cpu.run(10000), StopReason::Exited);
+    ASSERT_EQ(f.cpu.run(10000), StopReason::Exited);
+    EXPECT_EQ(f.cpu.s.r(0), 5u * 3 * 3);
+    EXPECT_EQ(f.cpu.s.r(1), 5u * 4);
+    EXPECT_EQ(snapshot(f.cpu), snapshot(r.cpu));
+  }
+}
+
 // The core timer (every clock, auto-reload) interrupts straight-line code
 // and a hardware loop: the interrupts are taken at the same bundles.
 TEST(Blocks, CoreTimerExpiresAtTheSameBundleAsOneBundleAtATime) {

@@ -90,6 +90,7 @@ class Memory {
   // A flag set on every write into decoded code (the core's basic block in
   // flight must end after the bundle that made it).
   void set_code_write_flag(bool* flag) { code_write_flag_ = flag; }
+  bool* code_write_flag() const { return code_write_flag_; }
   // Other bus masters (DMA, a debugger) that write RAM through their own host
   // pointers must report it, or stale decoded code could run.
   void note_external_write(uint32_t addr, uint32_t len);
