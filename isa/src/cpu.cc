@@ -1209,8 +1209,10 @@ Cpu::Block& Cpu::refresh_block(Block& b, uint32_t pc) {
       }
       insns += d->bundle.count;
       e.insns_upto = insns;
-      if (d->timing.flow != Flow::None || at == s.lb[0] || at == s.lb[1] ||
-          b.count == kMaxBlockBundles) {
+      // A conditional branch that is not taken lets the block go on (it is
+      // a trace along the fall-through path); a taken one leaves it there.
+      const bool ends = d->timing.flow != Flow::None && d->timing.flow != Flow::CondBranch;
+      if (ends || at == s.lb[0] || at == s.lb[1] || b.count == kMaxBlockBundles) {
         break;
       }
       const uint32_t next = at + d->bundle.len;
@@ -1314,6 +1316,7 @@ template <bool kTiming>
         blk_index_ = k;
         s.pc = e.pc;
         if constexpr (kTiming) access_count_ = 0;
+        bool taken = false;  // a conditional branch taken inside the block ends the pass
         if (!e.complex) [[likely]] {
           e.x[0].fn(*this, e.x[0]);
         } else {
@@ -1330,6 +1333,7 @@ template <bool kTiming>
           parallel_ = false;
           slot_ = 0;
           disalign_ = false;
+          taken = branched_;
         }
         ++k;
         if constexpr (kTiming) {
@@ -1344,7 +1348,7 @@ template <bool kTiming>
           if (acc >= bound) [[unlikely]]
             break;
         }
-        if (exit_block_ || k >= limit) [[unlikely]]
+        if (exit_block_ || k >= limit || taken) [[unlikely]]
           break;
       }
       last = &entries[k - 1];
@@ -1364,8 +1368,10 @@ template <bool kTiming>
       }
       done += k;
       done_insns += last->insns_upto;
-      if (k != count || exit_block_ || service_excause_ >= 0 || done >= budget ||
-          (kTiming && acc >= bound)) [[unlikely]] {
+      // (A pass ends early at a taken branch, which goes on to the next
+      // block, or at one of the conditions here.)
+      if (exit_block_ || service_excause_ >= 0 || done >= budget || (kTiming && acc >= bound))
+          [[unlikely]] {
         goto finished;
       }
       blk_done_ = done;
