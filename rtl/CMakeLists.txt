@@ -19,7 +19,8 @@ target_compile_options(orgsim_rtl_cam_timing PRIVATE -w)
 set(ORGSIM_RTL_BLOCKS
   "ov7670_video|camera/ov7670_video.sv"
   "ppi_rx|ppi/ppi_rx.sv"
-  "cam_ppi|top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv")
+  "cam_ppi|top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv"
+  "hessian_accel|accel/hessian_accel.sv")
 foreach(block ${ORGSIM_RTL_BLOCKS})
   string(REPLACE "|" ";" parts "${block}")
   list(GET parts 0 top)
@@ -45,3 +46,14 @@ verilate(orgsim_rtl_cam_ppi
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
 target_compile_options(orgsim_rtl_cam_ppi PRIVATE -w)
 set_target_properties(orgsim_rtl_cam_ppi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The FPGA Hessian accelerator the module's expansion bus carries
+# (module.accel.enabled, models/rtl/rtl_accel.cc): optimised for speed.
+add_library(orgsim_rtl_hessian_accel STATIC)
+verilate(orgsim_rtl_hessian_accel
+  SOURCES accel/hessian_accel.sv
+  TOP_MODULE hessian_accel
+  PREFIX Vhessian_accel
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast)
+target_compile_options(orgsim_rtl_hessian_accel PRIVATE -w)
+set_target_properties(orgsim_rtl_hessian_accel PROPERTIES POSITION_INDEPENDENT_CODE ON)

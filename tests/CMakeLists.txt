@@ -18,7 +18,7 @@ if(ORGSIM_WITH_SYSTEMC)
   target_compile_options(rtl_cam_timing PRIVATE -Wno-unused-parameter)
   # Unit testbenches of the camera/PPI blocks (docs/rtl.md): one CTest per
   # program so that each writes its line coverage once, for rtl_coverage.
-  foreach(block ov7670_video ppi_rx cam_ppi)
+  foreach(block ov7670_video ppi_rx cam_ppi hessian_accel)
     add_executable(rtl_${block} rtl/test_${block}.cc)
     target_link_libraries(rtl_${block} PRIVATE orgsim_rtl_${block}_cov GTest::gtest)
     target_include_directories(rtl_${block} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl)
@@ -28,6 +28,10 @@ if(ORGSIM_WITH_SYSTEMC)
       ENVIRONMENT ORGSIM_RTL_COVERAGE=${CMAKE_CURRENT_BINARY_DIR}/rtl_${block}.coverage.dat
       FIXTURES_SETUP rtl_coverage_data)
   endforeach()
+  # The accelerator's testbench compares with vision's C and shares the
+  # firmware driver's register map.
+  target_link_libraries(rtl_hessian_accel PRIVATE orgsim_vision)
+  target_include_directories(rtl_hessian_accel PRIVATE ${PROJECT_SOURCE_DIR}/firmware/runtime/include)
   # The capture example through the TLM and the RTL camera path, for every
   # output size and both sync polarities (docs/rtl.md "Equivalence").
   add_executable(rtl_camera_equivalence rtl/test_camera_equivalence.cc)
@@ -50,7 +54,8 @@ if(ORGSIM_WITH_SYSTEMC)
       "camera/cam_timing.v"
       "camera/ov7670_video.sv"
       "ppi/ppi_rx.sv"
-      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv")
+      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx.sv"
+      "accel/hessian_accel.sv")
     separate_arguments(srcs UNIX_COMMAND "${lint}")
     list(GET srcs 0 first)
     get_filename_component(block ${first} NAME_WE)
