@@ -46,6 +46,7 @@ add_library(orgsim_models STATIC
   profile/profiler.cc
   gdb/gdb_server.cc
   rtl/rtl_camera.cc
+  rtl/rtl_accel.cc
 )
 target_include_directories(orgsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)
@@ -53,6 +54,9 @@ target_link_libraries(orgsim_models PUBLIC orgsim_systemc orgsim_isa)
 # rtl/top/cam_ppi.sv; Verilator's headers are not -Wextra clean.
 target_link_libraries(orgsim_models PRIVATE orgsim_rtl_cam_ppi)
 set_source_files_properties(rtl/rtl_camera.cc PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
+# The FPGA accelerator on the expansion bus (module.accel.enabled).
+target_link_libraries(orgsim_models PRIVATE orgsim_rtl_hessian_accel)
+set_source_files_properties(rtl/rtl_accel.cc PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 # Camera frame sources: image files and videos read with OpenCV, in a
 # library of their own that camera/frame_source.cc loads with dlopen when a
 # source is first opened (camera/opencv_backend.h): programs that show the

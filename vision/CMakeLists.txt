@@ -12,6 +12,7 @@ set(ORGSIM_VISION_SOURCES
   src/undistort.c
   src/surf.c
   src/surf_fixed.c
+  src/surf_fixed_layers.c
   src/surf_match.c
   src/surf_pre.c
   src/bow.c)

@@ -13,7 +13,7 @@ set(ORGSIM_RT_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 add_library(orgsim_runtime STATIC
   src/crt0.S src/vectors.S src/boot.c src/startup.c src/irq.c src/syscalls.c src/tick.c
   src/clocks.c src/cache.c src/uart.c src/gptimer.c src/gpio.c src/rtc.c src/wdog.c src/dma.c
-  src/ppi.c src/twi.c src/spi.c src/emac.c src/console.c src/ov7670.c)
+  src/ppi.c src/twi.c src/spi.c src/emac.c src/console.c src/ov7670.c src/accel.c)
 target_include_directories(orgsim_runtime PUBLIC ${ORGSIM_RT_DIR}/include
                            ${ORGSIM_SOURCE_DIR}/isa/include)
 target_compile_options(orgsim_runtime PRIVATE $<$<COMPILE_LANGUAGE:C>:-O2 -ffunction-sections>)

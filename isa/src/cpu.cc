@@ -64,6 +64,9 @@ AccessResult cpu_slow_path(void* context, uint32_t addr, void* data, unsigned si
   if (addr >= kSystemMmrBase && cpu.hooks().system_mmr) {
     return cpu.hooks().system_mmr(cpu.hooks().context, addr, data, size, write, cycles);
   }
+  if (addr < kSystemMmrBase && cpu.hooks().bus_device) {
+    return cpu.hooks().bus_device(cpu.hooks().context, addr, data, size, write, cycles);
+  }
   return AccessResult::Unmapped;
 }
 

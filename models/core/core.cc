@@ -56,6 +56,7 @@ Core::Core(sc_core::sc_module_name name, Clocks& clocks)
   }
   cpu.hooks().context = this;
   cpu.hooks().system_mmr = &Core::system_mmr;
+  cpu.hooks().bus_device = &Core::bus_device;
   isa::ExternalTiming ext;
   ext.context = this;
   ext.latency = &Core::external_latency_hook;
@@ -147,6 +148,32 @@ isa::AccessResult Core::system_mmr(void* context, uint32_t addr, void* data, uns
                            ") by PC " + hex32(pc) + ": " + self.describe_pc(pc));
     self.cpu_->signal_hardware_error(isa::Cpu::kHwErrSystemMmr);
   }
+  return isa::AccessResult::Ok;
+}
+
+isa::AccessResult Core::bus_device(void* context, uint32_t addr, void* data, unsigned size,
+                                   bool write, uint32_t* cycles) {
+  Core& self = *static_cast<Core*>(context);
+  // Async banks only (0x20000000-0x203FFFFF): elsewhere nothing is mapped.
+  if (addr < 0x20000000u || addr >= 0x20400000u || size > 0x20400000u - addr)
+    return isa::AccessResult::Unmapped;
+  tlm::tlm_generic_payload tx;
+  tx.set_address(addr);
+  tx.set_data_ptr(static_cast<unsigned char*>(data));
+  tx.set_data_length(size);
+  tx.set_streaming_width(size);
+  tx.set_byte_enable_ptr(nullptr);
+  tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
+  tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  const sc_core::sc_time before =
+      self.in_run_ ? self.chunk_time(self.cpu_->stats().cycles - self.chunk_cycles0_)
+                   : self.qk_.get_local_time();
+  sc_core::sc_time delay = before;
+  self.socket->b_transport(tx, delay);
+  if (tx.is_response_error()) return isa::AccessResult::Unmapped;
+  const sc_core::sc_time spent = delay > before ? delay - before : sc_core::SC_ZERO_TIME;
+  const uint64_t period = self.clocks_.cclk_period().value();
+  *cycles = uint32_t((spent.value() + period - 1) / period);
   return isa::AccessResult::Ok;
 }
 

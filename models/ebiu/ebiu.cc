@@ -124,6 +124,18 @@ sc_core::sc_time Ebiu::dma_access(uint32_t addr, unsigned bytes, bool write,
   return clocks_.cclks(cycles);
 }
 
+void Ebiu::attach_async_device(unsigned bank, AsyncBankDevice* device) {
+  if (bank < 2 || bank > 3)
+    throw std::invalid_argument("async bank " + std::to_string(bank) +
+                                ": devices go on bank 2 or 3 (banks 0-1 hold the flash)");
+  async_devices_[bank] = device;
+}
+
+uint16_t Ebiu::ambctl_bank(unsigned bank) {
+  const uint32_t r = regs_[(bank < 2 ? EBIU_AMBCTL0 : EBIU_AMBCTL1) - kBase].get();
+  return uint16_t(bank & 1 ? r >> 16 : r);
+}
+
 uint8_t* Ebiu::locate(uint32_t addr, unsigned len, bool write, bool* read_only) {
   *read_only = false;
   if (addr < sdram_.size() && len <= sdram_.size() - addr) return sdram_.data() + addr;
@@ -139,6 +151,23 @@ uint8_t* Ebiu::locate(uint32_t addr, unsigned len, bool write, bool* read_only) 
 void Ebiu::mem_b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
   const uint32_t addr = uint32_t(tx.get_address());
   const unsigned len = tx.get_data_length();
+  const uint32_t async_off = addr - BF537_ASYNC_BASE;
+  if (addr >= BF537_ASYNC_BASE && async_off < 4 * BF537_ASYNC_BANK_SIZE) {
+    const unsigned bank = async_off / BF537_ASYNC_BANK_SIZE;
+    const uint32_t off = async_off % BF537_ASYNC_BANK_SIZE;
+    if (AsyncBankDevice* d = async_devices_[bank]) {
+      if (len > BF537_ASYNC_BANK_SIZE - off) {
+        tx.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+      }
+      const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
+      const sc_core::sc_time bus = dma_access(addr, len, tx.is_write(), at);
+      delay += bus + d->async_access(off, tx.get_data_ptr(), len, tx.is_write(), at);
+      tx.set_dmi_allowed(false);
+      tx.set_response_status(tlm::TLM_OK_RESPONSE);
+      return;
+    }
+  }
   bool read_only = false;
   uint8_t* p = locate(addr, len, tx.is_write(), &read_only);
   if (!p) {

@@ -59,7 +59,13 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       camera_vcd_until_(this, "camera.vcd_until", sc_core::sc_time(100, sc_core::SC_MS),
                         "end of the waveform's time window"),
       flash_page_pin_(this, "flash_page_pin", std::string("PF4"),
-                      "GPIO selecting the flash's upper 2 MB (CM-BF537E: PF4)") {
+                      "GPIO selecting the flash's upper 2 MB (CM-BF537E: PF4)"),
+      accel_enabled_(this, "accel.enabled", false,
+                     "the FPGA Hessian accelerator on the expansion bus (docs/rtl.md)"),
+      accel_clock_(this, "accel.clock", Frequency{100e6}, "the accelerator's own clock"),
+      accel_bank_(this, "accel.bank", 3, "async memory bank of the accelerator: 2 or 3"),
+      accel_irq_pin_(this, "accel.irq_pin", std::string("PF6"),
+                     "GPIO input the accelerator's interrupt drives") {
   core.socket.bind(bus.target);
   bus.map(l1_data_a.socket, BF537_L1_DATA_A, BF537_L1_DATA_SIZE, "L1 data bank A");
   bus.map(l1_data_b.socket, BF537_L1_DATA_B, BF537_L1_DATA_SIZE, "L1 data bank B");
@@ -134,6 +140,36 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
   emac.connect_dma(&emac_dma_);
   emac.status_irq.connect(&sic, IRQ_PERIPHERAL_ERROR, Emac::kStatusIrqSource);
   wire_spi_and_boot();
+  wire_accel();
+}
+
+// The accelerator on its async bank (the EBIU routes the bank's accesses to
+// it) and its interrupt on a GPIO input, whose interrupt A/B the firmware
+// routes to the SIC.
+void Bf537Module::wire_accel() {
+  if (!accel_enabled_.get()) return;
+  char port = 0;
+  unsigned pin = 0;
+  try {
+    parse_gpio_pin(accel_irq_pin_.get(), &port, &pin);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(accel_irq_pin_.key() + ": " + e.what());
+  }
+  if (accel_irq_pin_.get() == flash_page_pin_.get())
+    throw std::invalid_argument(accel_irq_pin_.key() + ": " + accel_irq_pin_.get() +
+                                " is the flash page pin");
+  const uint64_t bank = accel_bank_.get();
+  if (bank != 2 && bank != 3)
+    throw std::invalid_argument(accel_bank_.key() +
+                                ": 2 or 3 (banks 0-1 hold the CM-BF537E's flash)");
+  GpioPort& g = port == 'F' ? gpio_f : port == 'G' ? gpio_g : gpio_h;
+  try {
+    accel =
+        std::make_unique<RtlAccel>("accel", clocks, ebiu, unsigned(bank), accel_clock_.get().hz);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(accel_clock_.key() + ": " + e.what());
+  }
+  accel->on_irq = [&g, pin](bool level) { g.set_input(pin, level); };
 }
 
 // SPI on IRQ_SPI and DMA channel 7 (PMAP SPI), the serial flash on

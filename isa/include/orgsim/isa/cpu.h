@@ -87,6 +87,9 @@ struct CpuHooks {
   void (*console)(void* context, const char* text, size_t len) = nullptr;
   // System MMR space (0xFFC00000-0xFFDFFFFF) accesses, for the platform.
   SlowAccessFn system_mmr = nullptr;
+  // Other accesses no host memory serves (below the system MMRs: devices
+  // on the async memory banks), for the platform; Unmapped without it.
+  SlowAccessFn bus_device = nullptr;
 };
 
 struct CpuStats {

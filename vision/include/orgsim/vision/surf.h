@@ -92,6 +92,18 @@ int osv_surf_float_detect(const osv_u32 *ii, const osv_surf_params *p, osv_surf_
                           int32_t *n, void *scratch, size_t scratch_bytes);
 int osv_surf_fixed_detect(const osv_u32 *ii, const osv_surf_params *p, osv_surf_kp *kps, int32_t cap,
                           int32_t *n, void *scratch, size_t scratch_bytes);
+/* A response layer computed elsewhere (an FPGA, docs/rtl.md): det(H) in
+ * Q16 (osv_surf_fixed_hessian's) for filter size L at the samples (j *
+ * step, i * step), i0 <= i <= i1, j0 <= j <= j1, into layer[i * cols + j].
+ * Returns 1 when it did, 0 to have the caller compute the layer, < 0 on an
+ * error. */
+typedef int (*osv_surf_layer_fn)(void *ctx, const osv_u32 *ii, int32_t L, int32_t step, int32_t i0,
+                                 int32_t i1, int32_t j0, int32_t j1, int32_t *layer, int32_t cols);
+/* osv_surf_fixed_detect with its response layers from layer_fn where that
+ * takes them: the same keypoints when the layers are the same. */
+int osv_surf_fixed_detect_layers(const osv_u32 *ii, const osv_surf_params *p, osv_surf_kp *kps,
+                                 int32_t cap, int32_t *n, void *scratch, size_t scratch_bytes,
+                                 osv_surf_layer_fn layer_fn, void *ctx);
 /* Orientation of each keypoint (sets angle_cdeg). */
 int osv_surf_float_orientation(const osv_u32 *ii, osv_surf_kp *kps, int32_t n);
 int osv_surf_fixed_orientation(const osv_u32 *ii, osv_surf_kp *kps, int32_t n);

@@ -88,19 +88,26 @@ typedef struct {
   int32_t out_stride;
 } accel_job;
 
-/* Programs AMBCTL1's bank 3 timing (ARDY enabled) and the PF pin's
- * interrupt A; returns 0, or -1 when no accelerator answers (ID). */
+/* AMBCTL1's bank 3 half the driver programs: ARDY enabled, ready high
+ * (RDYEN, RDYPOL), transition 1, setup 1, hold 1, read and write access 2
+ * SCLK (the block holds ARDY until it has the data). */
+#define ACCEL_AMBCTL_BANK3 0x2257u
+
+/* Programs bank 3's timing and PF `irq_pin` as a level-sensitive input on
+ * interrupt A (IRQ_PORTFG_A in the SIC); returns 0, or -1 when no
+ * accelerator answers (ID). */
 int accel_init(unsigned irq_pin);
-/* Starts the job (registers, then DMA: stream 1 drains into out, stream 0
- * feeds the image); the image must have been written back from the data
- * cache. Returns 0, or -1 on a bad job (size, filter, alignment). */
-int accel_start(const accel_job *job);
-/* Waits for the interrupt (the PF pin's request in SIC_ISR) and the output
- * DMA; returns the final STATUS (ACCEL_STATUS_DONE, or with error bits),
- * having acknowledged it. The output lines are invalidated in the cache. */
-uint16_t accel_wait(const accel_job *job);
-/* Samples of the job: columns, rows (the block's SAMPLES_X/Y). */
-void accel_samples(const accel_job *job, int32_t *nx, int32_t *ny);
+/* Runs the job: the registers, then per sample row memory DMA of its
+ * image rows into DATA_IN (stream 0) and of the previous row's samples
+ * out of DATA_OUT (stream 1), so that neither stream waits on the other
+ * (an ARDY-held access holds the bus). The image rows are written back
+ * from the data cache first and the output rows invalidated after. Waits
+ * for the interrupt (the PF pin's request in SIC_ISR), acknowledges it and
+ * returns the final STATUS: ACCEL_STATUS_DONE, or with error bits; -1 for
+ * a job the block cannot take (size, filter, alignment). */
+int accel_run(const accel_job *job);
+/* The layer's sample grid: rows i0..i1, columns j0..j1 (osv__surf_range). */
+void accel_range(int32_t n, int32_t step, int32_t filter, int32_t *lo, int32_t *hi);
 #endif
 
 #endif /* ORGSIM_RT_ACCEL_H */

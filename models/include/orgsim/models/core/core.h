@@ -138,6 +138,11 @@ class Core : public sc_core::sc_module {
   void wait_in_idle();
   void irq_changed();
   void invalidate_direct_mem_ptr(sc_dt::uint64 start, sc_dt::uint64 end);
+  // Accesses to the async memory banks outside the DMI regions (expansion
+  // devices): through the socket, timed by its delay; Unmapped when no
+  // device answers (as without the hook).
+  static isa::AccessResult bus_device(void* context, uint32_t addr, void* data, unsigned size,
+                                      bool write, uint32_t* cycles);
   static isa::AccessResult system_mmr(void* context, uint32_t addr, void* data, unsigned size,
                                       bool write, uint32_t* cycles);
   static uint32_t external_latency_hook(void* context, uint32_t addr, unsigned bytes, bool write,

@@ -49,6 +49,18 @@ class LazyZeroBytes {
   size_t n_ = 0;
 };
 
+// A device on an async bank (an FPGA on the expansion connector): it serves
+// the bank's accesses. The EBIU times an access by the bank's AMBCTL
+// fields as for memory; the device returns how much longer it held ARDY
+// (zero when the bank does not sample ARDY).
+class AsyncBankDevice {
+ public:
+  virtual ~AsyncBankDevice() = default;
+  // `len` bytes at `offset` in the bank, the access starting at `at`.
+  virtual sc_core::sc_time async_access(uint32_t offset, uint8_t* data, unsigned len, bool write,
+                                        const sc_core::sc_time& at) = 0;
+};
+
 class Ebiu : public Peripheral {
  public:
   // SDRAM and async memory, for every bus master (address as on the chip).
@@ -63,6 +75,11 @@ class Ebiu : public Peripheral {
   // Time a DMA transfer of `bytes` at addr issued at `at` occupies the bus.
   sc_core::sc_time dma_access(uint32_t addr, unsigned bytes, bool write,
                               const sc_core::sc_time& at);
+
+  // Puts a device on async bank 2 or 3 (banks 0-1 hold the flash).
+  void attach_async_device(unsigned bank, AsyncBankDevice* device);
+  // The bank's half of EBIU_AMBCTL0/1 (timing, ARDY enable and polarity).
+  uint16_t ambctl_bank(unsigned bank);
 
   uint8_t* sdram() { return sdram_.data(); }
   uint32_t sdram_size() const { return uint32_t(sdram_.size()); }
@@ -105,6 +122,7 @@ class Ebiu : public Peripheral {
   bool flash_upper_ = false;
   isa::ExtMemoryModel ext_;
   uint64_t early_accesses_ = 0;
+  AsyncBankDevice* async_devices_[4] = {};
 };
 
 }  // namespace orgsim::models

@@ -27,6 +27,7 @@
 #include "orgsim/models/gpio/gpio.h"
 #include "orgsim/models/pll/pll.h"
 #include "orgsim/models/rtc/rtc.h"
+#include "orgsim/models/rtl/rtl_accel.h"
 #include "orgsim/models/rtl/rtl_camera.h"
 #include "orgsim/models/ppi/ppi.h"
 #include "orgsim/models/ppi/ppi_dma.h"
@@ -87,6 +88,10 @@ class Bf537Module : public sc_core::sc_module {
   // module.camera.model=rtl: the sensor's output side and the PPI's receive
   // front end as Verilated RTL (docs/rtl.md); nullptr for the TLM path.
   std::unique_ptr<RtlCameraPpi> rtl_camera;
+  // module.accel.enabled: the FPGA Hessian accelerator (Verilated
+  // rtl/accel/hessian_accel.sv) on async bank module.accel.bank, its
+  // interrupt on GPIO module.accel.irq_pin (docs/rtl.md); nullptr without.
+  std::unique_ptr<RtlAccel> accel;
   // The PPI's source on the shared peripheral error input (UARTs 5/6, EMAC 4).
   static constexpr unsigned kPpiErrorIrqSource = 3;
   Emac emac;
@@ -121,6 +126,11 @@ class Bf537Module : public sc_core::sc_module {
   void wire_camera();
   EmacDmaPort emac_dma_{dma};
   Property<std::string> flash_page_pin_;
+  Property<bool> accel_enabled_;
+  Property<Frequency> accel_clock_;
+  Property<uint64_t> accel_bank_;
+  Property<std::string> accel_irq_pin_;
+  void wire_accel();
   void wire_system_peripherals();
   void wire_spi_and_boot();
   std::unique_ptr<isa::ElfImage> elf_;
