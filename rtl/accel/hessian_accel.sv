@@ -30,7 +30,10 @@
 // Registers (16 bit, byte offset in the bank, decoded modulo 32):
 //   00 ID        RO  0xACC5
 //   02 CTRL      bit 0 START (write 1), bit 1 IRQ_EN, bit 2 MODE (0 det,
-//                1 trace), bit 3 ABORT (write 1: stop, empty the FIFOs)
+//                1 trace), bit 3 ABORT (write 1: stop, empty the FIFOs),
+//                bit 4 ODD (each row's first pixel is the high byte of its
+//                first word: an image at an odd address, fed from the even
+//                address below it)
 //   04 STATUS    bit 0 BUSY, W1C: bit 1 DONE, bit 2 ERR_CFG, bit 3
 //                ERR_WRITE (DATA_IN word dropped), bit 4 ERR_READ (DATA_OUT
 //                read without data: 0)
@@ -82,7 +85,7 @@ module hessian_accel #(
       R_SAMPLES_X = 4'hE, R_SAMPLES_Y = 4'hF;
 
   // ---- registers -----------------------------------------------------------
-  logic irq_en, mode_trace;
+  logic irq_en, mode_trace, odd_start;
   logic [9:0] width, height;
   logic [5:0] lobe;
   logic [1:0] step_log2;
@@ -176,7 +179,9 @@ module hessian_accel #(
   wire wr_room = !centres_left || 12'(wr_row) < need_lo + 12'(NB);
   wire wr_active = busy && wr_row <= 11'(height);
   wire wr_go = wr_active && !in_empty && wr_room;
-  wire [7:0] wr_pix = wr_x[0] ? in_q[in_rd][15:8] : in_q[in_rd][7:0];
+  // The pixel's byte in its word: the high one at odd positions in the row's words.
+  wire wr_high = wr_x[0] ^ odd_start;
+  wire [7:0] wr_pix = wr_high ? in_q[in_rd][15:8] : in_q[in_rd][7:0];
   wire wr_last = 32'(wr_x) == 32'(width) - 1;
   wire [IIB-1:0] wr_up = wr_row == 11'd1 ? '0 : prev_row[wr_x+1];
   wire [IIB-1:0] wr_rowsum = wr_sum + IIB'(wr_pix);
@@ -252,7 +257,7 @@ module hessian_accel #(
   wire a_finish = !(a_in_wait || a_out_wait) || a_timeout;
   wire in_push = (acc == A_WAIT) && a_finish && a_in && busy && !in_full;
   wire out_pop_half = (acc == A_WAIT) && a_finish && a_out && !out_empty;
-  wire wr_pop = wr_go && (wr_x[0] || wr_last);
+  wire wr_pop = wr_go && (wr_high || wr_last);
   wire in_pop = wr_pop;
   wire out_push = adv && s5v;
   wire out_pop = out_pop_half && out_half;
@@ -264,7 +269,7 @@ module hessian_accel #(
   always_comb begin
     unique case (acc_addr)
       R_ID: bus_read = 16'hACC5;
-      R_CTRL: bus_read = {13'd0, mode_trace, irq_en, 1'b0};
+      R_CTRL: bus_read = {11'd0, odd_start, 1'b0, mode_trace, irq_en, 1'b0};
       R_STATUS: bus_read = {11'd0, err_read, err_write, err_cfg, st_done, busy};
       R_WIDTH: bus_read = {6'd0, width};
       R_HEIGHT: bus_read = {6'd0, height};
@@ -297,6 +302,7 @@ module hessian_accel #(
       bus_rdata <= '0;
       irq_en <= 1'b0;
       mode_trace <= 1'b0;
+      odd_start <= 1'b0;
       width <= '0;
       height <= '0;
       lobe <= '0;
@@ -350,7 +356,10 @@ module hessian_accel #(
             unique case (acc_addr)
               R_CTRL: begin
                 irq_en <= acc_wdata[1];
-                mode_trace <= acc_wdata[2];
+                if (!busy) begin
+                  mode_trace <= acc_wdata[2];
+                  odd_start <= acc_wdata[4];
+                end
               end
               R_STATUS: begin
                 if (acc_wdata[1]) st_done <= 1'b0;

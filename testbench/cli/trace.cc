@@ -78,6 +78,15 @@ constexpr const char* kTraceSimulator = "orgsim-run --environment operating --ca
 constexpr const char* kTracePlatform =
     "orgsim run --firmware --environment operating --set module.core.caches=all (in-process)";
 
+// Ladder steps 7 and up offload to the FPGA accelerator on the expansion
+// bus (docs/rtl.md): their runs enable it, and the simulator setting says so.
+constexpr const char* kTraceAccelProperty = "module.accel.enabled";
+bool trace_program_uses_accel(const std::string& program) {
+  const std::string prefix = "firmware/surf_ladder/surf_ladder_step";
+  if (program.compare(0, prefix.size(), prefix) != 0) return false;
+  return std::atoi(program.c_str() + prefix.size()) >= 7;
+}
+
 struct TraceStage {
   std::string key;  // "train", "frame0.detect", "frame0.total", "run"
   uint64_t cycles = 0, bundles = 0, insns = 0;
@@ -376,6 +385,8 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
     // The SURF ladder on one platform module (its data-flow steps use the
     // DMA controller), in-process in two forked children.
     PlatformRunSpec spec{elf, {}, {{"module.core.caches", "all"}, {"module.core.timing", "on"}}};
+    if (trace_program_uses_accel(program))
+      spec.properties.emplace_back(kTraceAccelProperty, "true");
     PlatformChild a, b;
     if (!platform_start(spec, &a)) {
       t->error = "cannot start the platform run";
@@ -442,7 +453,9 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
       {"program_bytes", std::to_string(load_bytes)},
       {"simulator",
        vision ? std::string(kTraceSimulator) + " --cpu-mhz 500 --stats, --timing on and off"
-              : std::string(kTracePlatform) + ", --timing on and off"},
+       : trace_program_uses_accel(program) ? std::string(kTracePlatform) + " --set " +
+                                                 kTraceAccelProperty + "=true, --timing on and off"
+                                           : std::string(kTracePlatform) + ", --timing on and off"},
       {"cpu_mhz", "500"}};
   if (vision) {
     settings.emplace_back("bench", "vision");

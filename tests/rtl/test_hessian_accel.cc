@@ -79,6 +79,7 @@ struct Accel {
     const uint32_t lo = read(ACCEL_DATA_OUT);
     return lo | uint32_t(read(ACCEL_DATA_OUT)) << 16;
   }
+  bool odd = false;  // rows fed from the byte below (CTRL.ODD)
   void configure(int w, int h, int L, int step_log2, bool trace, bool irq = false) {
     const accel_norm_t n = accel_norm(L);
     write(ACCEL_WIDTH, uint16_t(w));
@@ -90,18 +91,22 @@ struct Accel {
     write(ACCEL_MXY_LO, uint16_t(n.mxy));
     write(ACCEL_MXY_HI, uint16_t(n.mxy >> 16));
     write(ACCEL_SHIFTS, uint16_t(n.sh | n.shxy << 8));
-    write(ACCEL_CTRL, uint16_t((trace ? ACCEL_CTRL_TRACE : 0) | (irq ? ACCEL_CTRL_IRQ_EN : 0)));
+    write(ACCEL_CTRL, ctrl(trace, irq));
+  }
+  uint16_t ctrl(bool trace, bool irq) const {
+    return uint16_t((trace ? ACCEL_CTRL_TRACE : 0) | (irq ? ACCEL_CTRL_IRQ_EN : 0) |
+                    (odd ? ACCEL_CTRL_ODD : 0));
   }
   void start(bool trace, bool irq = false) {
-    write(ACCEL_CTRL, uint16_t(ACCEL_CTRL_START | (trace ? ACCEL_CTRL_TRACE : 0) |
-                               (irq ? ACCEL_CTRL_IRQ_EN : 0)));
+    write(ACCEL_CTRL, uint16_t(ACCEL_CTRL_START | ctrl(trace, irq)));
   }
+  // A row as 16-bit words; with `odd` a junk byte before its first pixel.
   void feed_row(const std::vector<uint8_t>& img, int w, int y) {
-    for (int x = 0; x < w; x += 2) {
-      const uint16_t lo = img[size_t(y) * w + x];
-      const uint16_t hi = x + 1 < w ? img[size_t(y) * w + x + 1] : 0;
-      write(ACCEL_DATA_IN, uint16_t(lo | hi << 8));
-    }
+    const int o = odd ? 1 : 0;
+    auto at = [&](int x) -> uint16_t {
+      return x < 0 ? 0xA5 : x < w ? img[size_t(y) * w + x] : 0x5A;
+    };
+    for (int x = -o; x < w; x += 2) write(ACCEL_DATA_IN, uint16_t(at(x) | at(x + 1) << 8));
   }
 };
 
@@ -246,6 +251,23 @@ INSTANTIATE_TEST_SUITE_P(Octaves, HessianLayer,
                                            LayerCase{100, 66, 27, 2}, LayerCase{120, 80, 51, 2},
                                            LayerCase{130, 60, 51, 3}, LayerCase{9, 9, 9, 0},
                                            LayerCase{20, 8, 9, 0}));
+
+TEST(HessianAccel, OddStartRows) {
+  // CTRL.ODD: each row's first pixel in the high byte of its first word
+  // (an odd-aligned window fed from the byte below), odd and even widths.
+  for (int w : {41, 48}) {
+    const int h = 33, L = 15;
+    const std::vector<uint8_t> img = picture(w, h, 21);
+    Accel a;
+    a.odd = true;
+    for (bool trace : {false, true}) {
+      const Expected e = reference(img, w, h, L, 1, trace);
+      EXPECT_EQ(run_layer(a, img, w, h, L, 0, trace), e.values) << w << " " << trace;
+      EXPECT_EQ(a.read(ACCEL_CTRL) & ACCEL_CTRL_ODD, ACCEL_CTRL_ODD);
+      a.write(ACCEL_STATUS, ACCEL_STATUS_DONE);
+    }
+  }
+}
 
 TEST(HessianAccel, BackPressureSlowDrain) {
   // The output is read slowly: the pipeline stalls on the full output FIFO

@@ -63,3 +63,14 @@ if(TEST trace_check_step3 AND TEST trace_check_step4)
             ${CMAKE_CURRENT_BINARY_DIR}/dma_digests)
   set_tests_properties(trace_dma_same_outputs_step4 PROPERTIES FIXTURES_REQUIRED "trace_step3;trace_step4")
 endif()
+
+# Step 7 offloads the detector's Hessian response layers to the FPGA
+# accelerator (docs/rtl.md): the same outputs as step 6, every detect stage
+# at least twice as fast with the bus and DMA costs included.
+if(TEST trace_check_step6 AND TEST trace_check_step7)
+  add_test(NAME trace_accel_step7
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_accel_step7.sh
+            ${CMAKE_CURRENT_BINARY_DIR}/surf_step6.trace ${CMAKE_CURRENT_BINARY_DIR}/surf_step7.trace
+            ${CMAKE_CURRENT_BINARY_DIR}/accel_step7)
+  set_tests_properties(trace_accel_step7 PROPERTIES FIXTURES_REQUIRED "trace_step6;trace_step7")
+endif()

@@ -14,6 +14,9 @@
 #   5  4 + half resolution
 #   6  5 + Harris windows and resolution switching (surf_pre.h) on
 #      640 x 480 frames (mkframes.py --vga)
+#   7  6 + FPGA offload: the detector's Hessian response layers on the
+#      accelerator of the expansion bus (rt/accel.h, docs/rtl.md); needs
+#      module.accel.enabled (orgsim trace sets it for step 7)
 #
 # The frames are cut from the opencv-doc images at build time (mkframes.py,
 # pure Python); without them the ladder is not built.
@@ -87,4 +90,6 @@ surf_ladder_step(3)
 surf_ladder_step(4 LIBS orgsim_runtime LINK -Wl,--defsym=__sl_stack_in_scratch=1)
 surf_ladder_step(5 LIBS orgsim_runtime LINK -Wl,--defsym=__sl_stack_in_scratch=1)
 surf_ladder_step(6 FRAMES surf_ladder_frames_vga LIBS orgsim_runtime
+                 LINK -Wl,--defsym=__sl_stack_in_scratch=1)
+surf_ladder_step(7 FRAMES surf_ladder_frames_vga LIBS orgsim_runtime
                  LINK -Wl,--defsym=__sl_stack_in_scratch=1)

@@ -51,7 +51,13 @@
  *     cx_q8 X cy_q8 Y base_y B tried 0|1 [keypoints ... recognised ID
  *     corners ...]                      (window pixels)
  *   sl frame F total cycles N
- * and one "sl setting windows ..." line (osv_surf_pre_params). */
+ * and one "sl setting windows ..." line (osv_surf_pre_params).
+ * Step 7 (SL_ACCEL): step 6 with the detector's Hessian response layers
+ * (filter sizes up to ACCEL_MAX_FILTER) computed by the FPGA accelerator on
+ * async bank 3 (rt/accel.h, docs/rtl.md), fed and drained by memory DMA;
+ * the rest of the detector (non-maximum suppression, interpolation, the
+ * larger filters) on the core (osv_surf_fixed_detect_layers): the same
+ * keypoints, and one more "sl setting accel ..." line. */
 #include <stdint.h>
 #include <string.h>
 
@@ -92,6 +98,17 @@
 #endif
 #if SL_WINDOWS
 #include "orgsim/vision/surf_pre.h"
+#endif
+
+/* FPGA offload of the Hessian response layers (step 7): needs the
+ * platform's accelerator (module.accel.enabled, `orgsim trace` sets it) */
+#ifndef SL_ACCEL
+#define SL_ACCEL (SL_STEP >= 7)
+#endif
+#if SL_ACCEL
+#include <orgsim/rt/accel.h>
+/* the accelerator's interrupt: PF6 (module.accel.irq_pin's default) */
+#define SL_ACCEL_IRQ_PIN 6
 #endif
 
 #ifndef SL_CFLAGS
@@ -529,6 +546,38 @@ static int recognise(const sl_image *img, frame_result *r) {
 }
 #endif
 
+#if SL_ACCEL
+/* ---- step 7: response layers on the FPGA --------------------------------- */
+typedef struct {
+  const osv_u8 *src; /* the image the integral image was made from */
+} sl_accel_ctx;
+
+/* osv_surf_layer_fn: the layer on the accelerator when the block takes it
+ * (filter size, width), else 0: the detector computes it. */
+static int sl_accel_layer(void *ctx, const osv_u32 *ii, int32_t L, int32_t step, int32_t i0,
+                          int32_t i1, int32_t j0, int32_t j1, int32_t *layer, int32_t cols) {
+  (void)ii;
+  (void)i0;
+  (void)i1;
+  (void)j0;
+  (void)j1;
+  const osv_u8 *src = ((const sl_accel_ctx *)ctx)->src;
+  if (L > ACCEL_MAX_FILTER || src->width > ACCEL_MAX_WIDTH) return 0;
+  int32_t lg = 0;
+  while ((1 << lg) < step) ++lg;
+  const accel_job job = {src->data, src->width, src->height, src->stride, L, lg, 0, layer, cols};
+  const int st = accel_run(&job);
+  if (st != ACCEL_STATUS_DONE) {
+    out_str("sl error accel");
+    out_kv("status", st);
+    out_kv("filter", L);
+    out_ch('\n');
+    return -1;
+  }
+  return 1;
+}
+#endif
+
 #if SL_WINDOWS
 /* ---- step 6: Harris windows + resolution switching ------------------------
  * Per frame (640 x 480): downscale (osv_downscale2_grey to 320 x 240),
@@ -581,9 +630,16 @@ static int recognise_window(const osv_u8 *src, window_result *r) {
 
   int32_t n = 0;
   stage_begin();
+#if SL_ACCEL
+  sl_accel_ctx actx = {src};
+  if (osv_surf_fixed_detect_layers(&ii, &params, kps, SL_CAP, &n, wk.detect_scratch,
+                                   wk.detect_bytes, sl_accel_layer, &actx) != OSV_OK)
+    return 1;
+#else
   if (osv_surf_fixed_detect(&ii, &params, kps, SL_CAP, &n, wk.detect_scratch, wk.detect_bytes) !=
       OSV_OK)
     return 1;
+#endif
   wstage_end(r, ST_DETECT);
 
   stage_begin();
@@ -818,6 +874,12 @@ static int setup(void) {
 
   osv_surf_default_params(&params);
   params.threshold = SL_THRESHOLD;
+#if SL_ACCEL
+  if (accel_init(SL_ACCEL_IRQ_PIN)) {
+    out_str("sl error no accelerator on AMS3 (module.accel.enabled)\n");
+    return 1;
+  }
+#endif
 
   int32_t mw = 0, mh = 0;
   for (int32_t f = 0; f < sl_nframes; ++f) {
@@ -886,6 +948,15 @@ int sl_main(void) {
   setting_int("min_inliers", SL_MIN_INLIERS);
   setting("compiler", "gcc " __VERSION__);
   setting("cflags", SL_CFLAGS);
+#if SL_ACCEL
+  out_str("sl setting accel fpga hessian layers L<=");
+  out_int(ACCEL_MAX_FILTER);
+  out_str(" width<=");
+  out_int(ACCEL_MAX_WIDTH);
+  out_str(" ams3 mdma0 in mdma1 out irq PF");
+  out_int(SL_ACCEL_IRQ_PIN);
+  out_ch('\n');
+#endif
   for (int32_t f = 0; f < sl_nframes; ++f) {
     out_str("sl setting frame");
     out_int(f);

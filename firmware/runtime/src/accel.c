@@ -35,12 +35,16 @@ void accel_range(int32_t n, int32_t step, int32_t filter, int32_t *lo, int32_t *
   *hi = n - 1 - r >= 0 ? (n - 1 - r) / step : -1;
 }
 
-/* Image rows [y0, y1) into DATA_IN on stream 0. */
+/* Image rows [y0, y1) into DATA_IN on stream 0, as 16-bit words from the
+ * even address at or below each row's first pixel (CTRL.ODD tells the
+ * block when that is the byte below). */
 static void feed_rows(const accel_job *j, int32_t y0, int32_t y1) {
-  const uint16_t words = (uint16_t)((j->width + 1) / 2);
-  const uint8_t *first = j->pixels + (ptrdiff_t)y0 * j->stride;
+  const int odd = (int)((uintptr_t)j->pixels & 1u);
+  const uint16_t words = (uint16_t)((j->width + odd + 1) / 2);
+  const uint8_t *base = j->pixels - odd;
+  const uint8_t *first = base + (ptrdiff_t)y0 * j->stride;
   for (int32_t y = y0; y < y1; ++y)
-    rt_dcache_flush(j->pixels + (ptrdiff_t)y * j->stride, (size_t)words * 2u);
+    rt_dcache_flush(base + (ptrdiff_t)y * j->stride, (size_t)words * 2u);
   dma_clear_irq(DMA_CH_MDMA_D0, DMA_DONE | DMA_ERR);
   dma_clear_irq(DMA_CH_MDMA_S0, DMA_DONE | DMA_ERR);
   dma_start(DMA_CH_MDMA_D0, (const void *)(ACCEL_BASE + ACCEL_DATA_IN),
@@ -62,8 +66,7 @@ int accel_run(const accel_job *j) {
   const int32_t L = j->filter, step = 1 << j->step_log2, r = (L - 1) / 2;
   if (j->width < 2 || j->width > ACCEL_MAX_WIDTH || j->height < 2 || L > ACCEL_MAX_FILTER ||
       L < 9 || L % 3 || !((L / 3) & 1) || j->step_log2 < 0 || j->step_log2 > 3 ||
-      (((uintptr_t)j->pixels | (uintptr_t)j->stride | (uintptr_t)j->out) & 1) ||
-      j->stride < j->width)
+      (((uintptr_t)j->stride | (uintptr_t)j->out) & 1) || j->stride < j->width)
     return -1;
   int32_t i0, i1, c0, c1;
   accel_range(j->height, step, L, &i0, &i1);
@@ -78,7 +81,8 @@ int accel_run(const accel_job *j) {
   reg_write(ACCEL_MXY_LO, (uint16_t)nm.mxy);
   reg_write(ACCEL_MXY_HI, (uint16_t)(nm.mxy >> 16));
   reg_write(ACCEL_SHIFTS, (uint16_t)(nm.sh | nm.shxy << 8));
-  const uint16_t ctrl = (uint16_t)(ACCEL_CTRL_IRQ_EN | (j->trace ? ACCEL_CTRL_TRACE : 0));
+  const uint16_t ctrl = (uint16_t)(ACCEL_CTRL_IRQ_EN | (j->trace ? ACCEL_CTRL_TRACE : 0) |
+                                   (((uintptr_t)j->pixels & 1u) ? ACCEL_CTRL_ODD : 0));
   reg_write(ACCEL_CTRL, (uint16_t)(ctrl | ACCEL_CTRL_START));
   const int32_t ny = i1 >= i0 ? i1 - i0 + 1 : 0, nx = c1 >= c0 ? c1 - c0 + 1 : 0;
   if (reg_read(ACCEL_SAMPLES_X) != (uint16_t)nx || reg_read(ACCEL_SAMPLES_Y) != (uint16_t)ny ||

@@ -39,6 +39,7 @@
 #define ACCEL_CTRL_IRQ_EN 0x0002u
 #define ACCEL_CTRL_TRACE 0x0004u /* mode: trace (Q8) instead of det (Q16) */
 #define ACCEL_CTRL_ABORT 0x0008u
+#define ACCEL_CTRL_ODD 0x0010u /* rows start at the high byte of their first word */
 #define ACCEL_STATUS_BUSY 0x0001u
 #define ACCEL_STATUS_DONE 0x0002u
 #define ACCEL_STATUS_ERR_CFG 0x0004u
@@ -75,7 +76,7 @@ static inline accel_norm_t accel_norm(int32_t L) {
 
 #ifndef ORGSIM_ACCEL_HOST
 /* A layer job: the w x h 8-bit image at `pixels` (rows `stride` bytes
- * apart; address and stride even), filter size L = 3 l (l odd, L <=
+ * apart, stride even; an odd address is fed from the byte below it), filter size L = 3 l (l odd, L <=
  * ACCEL_MAX_FILTER), sample step 1 << step_log2. The samples (rows i0..i1,
  * columns j0..j1 of osv__surf_range) go to `out`, row k at out + k *
  * out_stride int32 elements. */
