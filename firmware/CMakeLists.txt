@@ -55,6 +55,10 @@ orgsim_bare_app(organism_node.elf apps/organism_node/organism_node.c)
 # The load of the RTL camera speed measurement (docs/rtl.md).
 orgsim_bare_app(camera_bench.elf apps/camera_bench/camera_bench.c)
 target_link_libraries(camera_bench.elf PRIVATE orgsim_vision)
+# The RTL camera and the FPGA accelerator of one module
+# (testbench/configs/single_rtl_camera_accel.yaml, docs/rtl.md).
+orgsim_bare_app(accel_camera.elf apps/accel_camera/accel_camera.c)
+target_link_libraries(accel_camera.elf PRIVATE orgsim_vision)
 target_link_libraries(organism_node.elf PRIVATE orgsim_organism)
 
 # The vision bench's kernels on two frames captured from the OV7670 model

@@ -48,6 +48,16 @@ if(ORGSIM_WITH_SYSTEMC)
       endforeach()
     endforeach()
   endif()
+  # One module on the RTL camera and the FPGA accelerator through `orgsim
+  # run` (testbench/configs/single_rtl_camera_accel.yaml, docs/rtl.md).
+  if(ORGSIM_CROSS)
+    add_test(NAME rtl_config_camera_accel
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rtl/check_camera_accel.sh $<TARGET_FILE:orgsim>
+              ${PROJECT_SOURCE_DIR}/testbench/configs/single_rtl_camera_accel.yaml
+              ${CMAKE_CURRENT_BINARY_DIR}/camera_accel)
+    set_tests_properties(rtl_config_camera_accel PROPERTIES TIMEOUT 600
+                         ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+  endif()
   # verilator --lint-only -Wall of every block and of the top (no waivers
   # beyond the `unused_ok` wires naming the bits a block does not use).
   foreach(lint
