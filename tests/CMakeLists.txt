@@ -57,6 +57,18 @@ if(ORGSIM_WITH_SYSTEMC)
               ${CMAKE_CURRENT_BINARY_DIR}/camera_accel)
     set_tests_properties(rtl_config_camera_accel PROPERTIES TIMEOUT 600
                          ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+    # Skipping the accelerator's quiet clocks is exact; bad accel properties
+    # are refused (tests/rtl/check_accel_runs.sh).
+    foreach(check "skip_quiet_exact|skip" "bad_properties|bad")
+      string(REPLACE "|" ";" parts "${check}")
+      list(GET parts 0 name)
+      list(GET parts 1 mode)
+      add_test(NAME rtl_accel_${name}
+        COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rtl/check_accel_runs.sh ${mode} $<TARGET_FILE:orgsim>
+                ${ORGSIM_BFIN_DIR}/firmware/accel_camera.elf ${CMAKE_CURRENT_BINARY_DIR}/accel_${name})
+      set_tests_properties(rtl_accel_${name} PROPERTIES TIMEOUT 600
+                           ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+    endforeach()
   endif()
   # verilator --lint-only -Wall of every block and of the top (no waivers
   # beyond the `unused_ok` wires naming the bits a block does not use).

@@ -65,7 +65,9 @@ Bf537Module::Bf537Module(sc_core::sc_module_name name)
       accel_clock_(this, "accel.clock", Frequency{100e6}, "the accelerator's own clock"),
       accel_bank_(this, "accel.bank", 3, "async memory bank of the accelerator: 2 or 3"),
       accel_irq_pin_(this, "accel.irq_pin", std::string("PF6"),
-                     "GPIO input the accelerator's interrupt drives") {
+                     "GPIO input the accelerator's interrupt drives"),
+      accel_skip_quiet_(this, "accel.skip_quiet", true,
+                        "skip the accelerator's quiet clocks (off: evaluate every one, a check)") {
   core.socket.bind(bus.target);
   bus.map(l1_data_a.socket, BF537_L1_DATA_A, BF537_L1_DATA_SIZE, "L1 data bank A");
   bus.map(l1_data_b.socket, BF537_L1_DATA_B, BF537_L1_DATA_SIZE, "L1 data bank B");
@@ -164,8 +166,8 @@ void Bf537Module::wire_accel() {
                                 ": 2 or 3 (banks 0-1 hold the CM-BF537E's flash)");
   GpioPort& g = port == 'F' ? gpio_f : port == 'G' ? gpio_g : gpio_h;
   try {
-    accel =
-        std::make_unique<RtlAccel>("accel", clocks, ebiu, unsigned(bank), accel_clock_.get().hz);
+    accel = std::make_unique<RtlAccel>("accel", clocks, ebiu, unsigned(bank), accel_clock_.get().hz,
+                                       accel_skip_quiet_.get());
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(accel_clock_.key() + ": " + e.what());
   }

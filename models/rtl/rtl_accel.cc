@@ -26,10 +26,9 @@ sc_core::sc_time ps(uint64_t v) { return sc_core::sc_time(double(v), sc_core::SC
 }  // namespace
 
 RtlAccel::RtlAccel(sc_core::sc_module_name name, Clocks& clocks, Ebiu& ebiu, unsigned bank,
-                   double clock_hz)
-    : sc_module(name), clocks_(clocks), ebiu_(ebiu), bank_(bank) {
-  if (!(clock_hz >= 1e6 && clock_hz <= 500e6))
-    throw std::invalid_argument("accel.clock: from 1 MHz to 500 MHz");
+                   double clock_hz, bool skip_quiet)
+    : sc_module(name), clocks_(clocks), ebiu_(ebiu), bank_(bank), skip_quiet_(skip_quiet) {
+  if (!(clock_hz >= 1e6 && clock_hz <= 500e6)) throw std::invalid_argument("from 1 MHz to 500 MHz");
   period_ = ps(uint64_t(std::llround(1e12 / clock_hz)));
   context_ = std::make_unique<VerilatedContext>();
   context_->randReset(0);  // every flip-flop starts at 0: deterministic
@@ -77,7 +76,7 @@ void RtlAccel::advance_to(const sc_core::sc_time& t) {
   const uint64_t p = period_.value();
   const uint64_t target = t.value() / p;  // the last clock edge at or before t
   while (cycle_ < target) {
-    if (top_->quiet) {
+    if (skip_quiet_ && top_->quiet) {
       skipped_ += target - cycle_;
       cycle_ = target;
       break;

@@ -14,11 +14,12 @@
 #include "orgsim/isa/cpu.h"
 #include "orgsim/isa/elf.h"
 #include "orgsim/isa/syscalls.h"
+#include "orgsim/models/bootrom/boot_rom.h"
 #include "orgsim/models/bus/router.h"
+#include "orgsim/models/camera/ov_sensor.h"
 #include "orgsim/models/common/clocks.h"
 #include "orgsim/models/common/properties.h"
 #include "orgsim/models/core/core.h"
-#include "orgsim/models/camera/ov_sensor.h"
 #include "orgsim/models/ctl/sim_control.h"
 #include "orgsim/models/dma/dma.h"
 #include "orgsim/models/ebiu/ebiu.h"
@@ -26,17 +27,16 @@
 #include "orgsim/models/emac/emac_dma.h"
 #include "orgsim/models/gpio/gpio.h"
 #include "orgsim/models/pll/pll.h"
+#include "orgsim/models/ppi/ppi.h"
+#include "orgsim/models/ppi/ppi_dma.h"
 #include "orgsim/models/rtc/rtc.h"
 #include "orgsim/models/rtl/rtl_accel.h"
 #include "orgsim/models/rtl/rtl_camera.h"
-#include "orgsim/models/ppi/ppi.h"
-#include "orgsim/models/ppi/ppi_dma.h"
 #include "orgsim/models/sic/sic.h"
-#include "orgsim/models/bootrom/boot_rom.h"
 #include "orgsim/models/spi/spi.h"
 #include "orgsim/models/spi/spi_flash.h"
-#include "orgsim/models/twi/twi.h"
 #include "orgsim/models/timer/gp_timers.h"
+#include "orgsim/models/twi/twi.h"
 #include "orgsim/models/uart/uart.h"
 #include "orgsim/models/wdog/watchdog.h"
 
@@ -130,6 +130,7 @@ class Bf537Module : public sc_core::sc_module {
   Property<Frequency> accel_clock_;
   Property<uint64_t> accel_bank_;
   Property<std::string> accel_irq_pin_;
+  Property<bool> accel_skip_quiet_;
   void wire_accel();
   void wire_system_peripherals();
   void wire_spi_and_boot();

@@ -36,8 +36,10 @@ namespace orgsim::models {
 class RtlAccel : public sc_core::sc_module, public AsyncBankDevice {
  public:
   // On `bank` (2 or 3) of `ebiu`; the block's clock at `clock_hz`.
-  RtlAccel(sc_core::sc_module_name name, Clocks& clocks, Ebiu& ebiu, unsigned bank,
-           double clock_hz);
+  // skip_quiet false: every clock edge is evaluated (when the block next
+  // has to catch up), to check that skipping quiet clocks changes nothing.
+  RtlAccel(sc_core::sc_module_name name, Clocks& clocks, Ebiu& ebiu, unsigned bank, double clock_hz,
+           bool skip_quiet = true);
   ~RtlAccel() override;
 
   sc_core::sc_time async_access(uint32_t offset, uint8_t* data, unsigned len, bool write,
@@ -68,6 +70,7 @@ class RtlAccel : public sc_core::sc_module, public AsyncBankDevice {
   Clocks& clocks_;
   Ebiu& ebiu_;
   unsigned bank_;
+  bool skip_quiet_;
   sc_core::sc_time period_;
   std::unique_ptr<VerilatedContext> context_;
   std::unique_ptr<Vhessian_accel> top_;
