@@ -4,7 +4,7 @@
 file(GLOB dats ${DIR}/rtl_*.coverage.dat)
 list(LENGTH dats n)
 if(n EQUAL 0)
-  message(FATAL_ERROR "no coverage data in ${DIR} (run rtl_ov7670_video, rtl_ppi_rx, rtl_cam_ppi)")
+  message(FATAL_ERROR "no coverage data in ${DIR} (run rtl_ov7670_video, rtl_ppi_rx, rtl_cam_ppi, rtl_hessian_accel)")
 endif()
 execute_process(COMMAND ${COVERAGE} --write ${DIR}/rtl_coverage.dat ${dats} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
