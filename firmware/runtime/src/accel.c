@@ -109,12 +109,24 @@ int accel_run(const accel_job *j) {
       rt_dcache_invalidate(row, (size_t)nx * sizeof(int32_t));
     }
   }
-  /* the interrupt: the PF pin's request reaches the SIC */
+  /* The interrupt: the PF pin's request reaches the SIC (IRQ_PORTFG_A is
+   * shared with the other port F/G pins: the block's STATUS says whether
+   * it is ours). It comes a few FPGA clocks after the last sample; a bound
+   * keeps a dead block from hanging the core. */
   uint16_t st = 0;
   if (rc == 0) {
-    while (!(mmr_read32(SIC_ISR) & (1u << IRQ_PORTFG_A))) {
+    int32_t polls = ACCEL_IRQ_POLLS;
+    for (;;) {
+      if (mmr_read32(SIC_ISR) & (1u << IRQ_PORTFG_A)) {
+        st = reg_read(ACCEL_STATUS);
+        if (st & (ACCEL_STATUS_DONE | ACCEL_STATUS_ERRORS)) break;
+      }
+      if (--polls == 0) {
+        reg_write(ACCEL_CTRL, ACCEL_CTRL_ABORT);
+        st = (uint16_t)(reg_read(ACCEL_STATUS) | ACCEL_RUN_NO_IRQ);
+        break;
+      }
     }
-    st = reg_read(ACCEL_STATUS);
   } else {
     reg_write(ACCEL_CTRL, ACCEL_CTRL_ABORT);
     st = (uint16_t)(reg_read(ACCEL_STATUS) | ACCEL_STATUS_ERR_READ);

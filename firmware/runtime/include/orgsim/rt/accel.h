@@ -46,6 +46,10 @@
 #define ACCEL_STATUS_ERR_WRITE 0x0008u
 #define ACCEL_STATUS_ERR_READ 0x0010u
 #define ACCEL_STATUS_ERRORS 0x001Cu
+/* accel_run's own flag in its result: no interrupt came (the job aborted) */
+#define ACCEL_RUN_NO_IRQ 0x8000u
+/* SIC_ISR polls accel_run waits at most for the interrupt */
+#define ACCEL_IRQ_POLLS 100000
 
 /* The synthesised block's limits (hessian_accel.sv parameters WMAX, LMAX). */
 #define ACCEL_MAX_WIDTH 320
@@ -103,9 +107,11 @@ int accel_init(unsigned irq_pin);
  * out of DATA_OUT (stream 1), so that neither stream waits on the other
  * (an ARDY-held access holds the bus). The image rows are written back
  * from the data cache first and the output rows invalidated after. Waits
- * for the interrupt (the PF pin's request in SIC_ISR), acknowledges it and
- * returns the final STATUS: ACCEL_STATUS_DONE, or with error bits; -1 for
- * a job the block cannot take (size, filter, alignment). */
+ * for the interrupt (the PF pin's request in SIC_ISR, with DONE or an
+ * error in STATUS), acknowledges it and returns the final STATUS:
+ * ACCEL_STATUS_DONE, or with error bits (ACCEL_STATUS_ERR_READ also for a
+ * DMA error, ACCEL_RUN_NO_IRQ when no interrupt came); -1 for a job the
+ * block cannot take (size, filter, alignment). */
 int accel_run(const accel_job *job);
 /* The layer's sample grid: rows i0..i1, columns j0..j1 (osv__surf_range). */
 void accel_range(int32_t n, int32_t step, int32_t filter, int32_t *lo, int32_t *hi);
