@@ -19,8 +19,9 @@
 // Datapath: the integral image is built row by row (one pixel per clock)
 // into a line buffer of LMAX + 9 rows, stored modulo 2^IIB: every box sum
 // of a filter up to LMAX is below 2^IIB, so modular differences give it
-// exactly (as the uint32 arithmetic of osv__box). For a sample row y the
-// ten integral rows the filter needs are read at one column X per clock;
+// exactly (as the uint32 arithmetic of osv__box). For a sample row y all
+// rows are read at one column X per clock (block-RAM style, registered),
+// the ten integral rows the filter needs picked from them;
 // their five vertical differences go into shift registers, whose taps give
 // the eight box sums of the sample centred at x = X - r - 1; then the
 // normalisation (raw * m + 2^(sh-1)) >> sh (three 32 x 32 multipliers) and
@@ -192,24 +193,27 @@ module hessian_accel #(
   wire issue = busy && cst == C_RUN && adv;
   wire c_last = c_x == XW'(width);
 
-  // Integral rows y - r + k at column c_x (column 0 and row 0 are zero).
+  // The line buffer is read like block RAM: every row at column c_x on the
+  // clock edge of the column's issue (registered read data, lb_q), then
+  // integral rows y - r + k are picked from lb_q (column 0 and row 0 are
+  // zero).
+  logic [IIB-1:0] lb_q[NB];
+  logic q_issue, q_out, q_row0, q_col0;
+  logic [BW-1:0] q_bank;
   function automatic [BW-1:0] bank_of(input logic [BW-1:0] base, input logic [7:0] k);
     logic [8:0] s;
     s = 9'(base) + 9'(k);
     bank_of = s >= 9'(NB) ? BW'(s - 9'(NB)) : BW'(s);
   endfunction
-  function automatic [IIB-1:0] ii_at(input logic [BW-1:0] base, input logic [7:0] k,
-                                     input logic [XW-1:0] x, input logic row0);
-    ii_at = (x == '0 || (row0 && k == 8'd0)) ? '0 : lb[bank_of(base, k)][x];
+  function automatic [IIB-1:0] ii_at(input logic [7:0] k);
+    ii_at = (q_col0 || (q_row0 && k == 8'd0)) ? '0 : lb_q[bank_of(q_bank, k)];
   endfunction
   wire row0 = need_lo == 12'd0;
-  wire [IIB-1:0] v_a = ii_at(c_bank, fl, c_x, row0) - ii_at(c_bank, 8'd0, c_x, row0);
-  wire [IIB-1:0] v_b = ii_at(c_bank, fr + fm + 8'd1, c_x, row0) - ii_at(c_bank, fr - fm, c_x, row0);
-  wire [IIB-1:0] v_c = ii_at(c_bank, fr + fll, c_x, row0) -
-                       ii_at(c_bank, fr - fll + 8'd1, c_x, row0);
-  wire [IIB-1:0] v_d = ii_at(c_bank, fr, c_x, row0) - ii_at(c_bank, fr - fll, c_x, row0);
-  wire [IIB-1:0] v_e = ii_at(c_bank, fr + fll + 8'd1, c_x, row0) -
-                       ii_at(c_bank, fr + 8'd1, c_x, row0);
+  wire [IIB-1:0] v_a = ii_at(fl) - ii_at(8'd0);
+  wire [IIB-1:0] v_b = ii_at(fr + fm + 8'd1) - ii_at(fr - fm);
+  wire [IIB-1:0] v_c = ii_at(fr + fll) - ii_at(fr - fll + 8'd1);
+  wire [IIB-1:0] v_d = ii_at(fr) - ii_at(fr - fll);
+  wire [IIB-1:0] v_e = ii_at(fr + fll + 8'd1) - ii_at(fr + 8'd1);
 
   // Is the sample centred at x = c_x - r - 1 one of the layer's?
   wire signed [11:0] cx_centre = 12'(c_x) - 12'(fr) - 12'sd1;
@@ -244,7 +248,7 @@ module hessian_accel #(
 
   // The last sample row's index.
   wire [10:0] last_row = samples_y - 11'd1;
-  wire job_end = busy && cst == C_END && !s1v && !s2v && !s3v && !s4v && !s5v &&
+  wire job_end = busy && cst == C_END && !q_issue && !s1v && !s2v && !s3v && !s4v && !s5v &&
                  out_empty;
 
   // ---- bus access handling -----------------------------------------------------
@@ -329,7 +333,8 @@ module hessian_accel #(
       c_y <= '0;
       c_bank <= '0;
       c_x <= '0;
-      {s1v, s2v, s3v, s4v, s5v} <= '0;
+      {q_issue, q_out, q_row0, q_col0, s1v, s2v, s3v, s4v, s5v} <= '0;
+      q_bank <= '0;
     end else begin
       {cs_s3, cs_s2, cs_s1} <= {cs_s2, cs_s1, bus_cs};
 
@@ -445,7 +450,15 @@ module hessian_accel #(
         end
         default: ;
       endcase
-      if (issue) begin
+      if (adv) begin
+        for (int b = 0; b < NB; ++b) lb_q[b] <= lb[b][c_x];
+        q_issue <= issue;
+        q_out <= issue && centre_out;
+        q_bank <= c_bank;
+        q_row0 <= row0;
+        q_col0 <= c_x == '0;
+      end
+      if (adv && q_issue) begin
         for (int k = HD - 1; k > 0; --k) begin
           hist_a[k] <= hist_a[k-1];
           hist_b[k] <= hist_b[k-1];
@@ -460,7 +473,7 @@ module hessian_accel #(
         hist_e[0] <= v_e;
       end
       if (adv) begin
-        s1v <= issue && centre_out;
+        s1v <= q_issue && q_out;
         s2v <= s1v;
         s3v <= s2v;
         s4v <= s3v;
@@ -509,7 +522,7 @@ module hessian_accel #(
         out_rd <= '0;
         out_wr <= '0;
         out_half <= 1'b0;
-        {s1v, s2v, s3v, s4v, s5v} <= '0;
+        {q_issue, q_out, s1v, s2v, s3v, s4v, s5v} <= '0;
       end
     end
   end
@@ -524,6 +537,7 @@ module hessian_accel #(
   wire wr_still = !wr_go;
   wire cmp_waits = cst == C_WAIT && busy && rows_ready;
   wire cmp_still = (!adv && !cmp_waits) ||
-                   (cst != C_RUN && !cmp_waits && !s1v && !s2v && !s3v && !s4v && !s5v);
+                   (cst != C_RUN && !cmp_waits && !q_issue && !s1v && !s2v && !s3v && !s4v &&
+                    !s5v);
   assign quiet = sync_settled && acc_still && (!busy || (wr_still && cmp_still && !job_end));
 endmodule
