@@ -63,6 +63,7 @@ void RtlAccel::clock() {
   top_->eval();
   ++cycle_;
   ++evaluated_;
+  if (stale_ardy_ && !top_->bus_ardy) stale_ardy_ = false;
   const bool irq = top_->irq;
   if (irq != irq_level_) {
     irq_level_ = irq;
@@ -132,6 +133,22 @@ sc_core::sc_time RtlAccel::beat(uint32_t offset, uint16_t* data, bool write, sc_
   if (ardy) {
     // The EBIU samples ARDY on SCLK edges from the end of the programmed
     // access time; the access ends one SCLK after it is sampled ready.
+    advance_to(programmed);
+    if (stale_ardy_) {
+      // The last access's ARDY has not fallen yet: the EBIU takes it for
+      // this one's (as a board with this timing would).
+      ++timing_violations_;
+      if (!warned_stale_) {
+        warned_stale_ = true;
+        log_warning(this,
+                    "ARDY of the previous access still high when this one sampled it: "
+                    "bank " +
+                        std::to_string(bank_) +
+                        "'s hold + setup + access time is shorter than the accelerator's "
+                        "strobe synchroniser (3 FPGA clocks); lengthen EBIU_AMBCTL" +
+                        std::to_string(bank_ / 2) + " (data and ARDY are stale)");
+      }
+    }
     for (unsigned n = 0; !top_->bus_ardy && n < kMaxWaitClocks; ++n) clock();
     const uint64_t s = sclk.value();
     const sc_core::sc_time ready = ps((now().value() + s - 1) / s * s + s);
@@ -155,14 +172,15 @@ sc_core::sc_time RtlAccel::beat(uint32_t offset, uint16_t* data, bool write, sc_
     }
   }
   if (!write) *data = top_->bus_rdata;
-  // The block finishes the access it took (without ARDY possibly after the
-  // bus has moved on), then lets ARDY go once it sees the strobe fall.
-  for (unsigned n = 0; !top_->bus_ardy && n < kMaxWaitClocks; ++n) clock();
+  // The strobe falls at the access's end; the block sees it through its
+  // synchroniser and drops ARDY while the bus goes on (hold, the next
+  // access's setup and access time: the driver's timing leaves ARDY low
+  // again before the next access samples it; docs/rtl.md).
   top_->bus_cs = 0;
   top_->eval();
-  for (unsigned n = 0; top_->bus_ardy && n < 16; ++n) clock();
+  stale_ardy_ = top_->bus_ardy;
   const sc_core::sc_time done = end + sclk * double(b.hold);
-  bus_free_ = std::max(done, now());
+  bus_free_ = done;
   return done;
 }
 

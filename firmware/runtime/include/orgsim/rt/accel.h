@@ -94,9 +94,12 @@ typedef struct {
 } accel_job;
 
 /* AMBCTL1's bank 3 half the driver programs: ARDY enabled, ready high
- * (RDYEN, RDYPOL), transition 1, setup 1, hold 1, read and write access 2
- * SCLK (the block holds ARDY until it has the data). */
-#define ACCEL_AMBCTL_BANK3 0x2257u
+ * (RDYEN, RDYPOL), transition 1, setup 1, hold 1, read and write access 5
+ * SCLK. The block holds ARDY until it has the data and drops it up to 3 of
+ * its clocks after the strobe; hold + setup + access (7 SCLK, 70 ns at
+ * SCLK 100 MHz) must exceed that before the next access samples ARDY, so
+ * this timing serves FPGA clocks from 50 MHz (docs/rtl.md). */
+#define ACCEL_AMBCTL_BANK3 0x5557u
 
 /* Programs bank 3's timing and PF `irq_pin` as a level-sensitive input on
  * interrupt A (IRQ_PORTFG_A in the SIC); returns 0, or -1 when no

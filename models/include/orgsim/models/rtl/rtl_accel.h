@@ -55,6 +55,9 @@ class RtlAccel : public sc_core::sc_module, public AsyncBankDevice {
   uint64_t clocks_skipped() const { return skipped_; }
   uint64_t beats() const { return beats_; }
   sc_core::sc_time ardy_hold() const { return ardy_hold_; }
+  // Accesses that sampled the previous access's ARDY (bus timing too short
+  // for the block's synchroniser; warned once).
+  uint64_t timing_violations() const { return timing_violations_; }
 
  private:
   SC_HAS_PROCESS(RtlAccel);
@@ -81,7 +84,11 @@ class RtlAccel : public sc_core::sc_module, public AsyncBankDevice {
   bool irq_level_ = false;
   std::deque<std::pair<sc_core::sc_time, bool>> irq_changes_;
   sc_core::sc_event irq_ev_, kick_;
-  bool warned_timing_ = false, warned_polarity_ = false;
+  bool warned_timing_ = false, warned_polarity_ = false, warned_stale_ = false;
+  // ARDY still high from the access that ended last (it falls when the
+  // block's synchroniser has seen the strobe go).
+  bool stale_ardy_ = false;
+  uint64_t timing_violations_ = 0;
 };
 
 }  // namespace orgsim::models
