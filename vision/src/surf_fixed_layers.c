@@ -2,9 +2,10 @@
  * accelerator), else computed here: osv_surf_fixed_detect's structure and
  * arithmetic line for line (surf_fixed.c; the helpers below are its
  * fx_norm_init, fx_det and fx_interpolate, kept apart so that programs
- * that do not offload link surf_fixed.c unchanged). The host test
- * vision_surf_detect_layers asserts the same keypoints as
- * osv_surf_fixed_detect, with and without a layer function. */
+ * that do not offload link surf_fixed.c unchanged). The host tests
+ * VisionSurfDetectLayers.* (tests/vision/test_surf_detect_layers.cc)
+ * assert the same keypoints as osv_surf_fixed_detect, with and without a
+ * layer function. */
 #include "surf_internal.h"
 
 typedef struct {
@@ -34,7 +35,8 @@ static inline int32_t fx_scale(int32_t raw, int64_t m, int sh) {
 }
 
 /* det in Q16 and trace in Q8 at (x, y); the filter fits. */
-static inline int32_t fx_det(const osv_u32 *ii, int32_t x, int32_t y, const fx_norm *n, int32_t *trace) {
+static inline int32_t fx_det(const osv_u32 *ii, int32_t x, int32_t y, const fx_norm *n,
+                             int32_t *trace) {
   int32_t rxx, ryy, rxy;
   osv__hessian_raw(ii, x, y, n->L, &rxx, &ryy, &rxy);
   int32_t dxx = fx_scale(rxx, n->m, n->sh), dyy = fx_scale(ryy, n->m, n->sh);
@@ -46,8 +48,8 @@ static inline int32_t fx_det(const osv_u32 *ii, int32_t x, int32_t y, const fx_n
 /* Quadratic fit on the 3x3x3 cube around the centre (layers lo, mid, hi;
  * element (i, j) of a layer at [i * cols + j]). Offsets in Q16 sample
  * units; 0 if rejected (singular, or an offset beyond one sample). */
-static int fx_interpolate(const int32_t *lo, const int32_t *mid, const int32_t *hi, int32_t cols, int32_t i,
-                          int32_t j, int32_t off_q16[3]) {
+static int fx_interpolate(const int32_t *lo, const int32_t *mid, const int32_t *hi, int32_t cols,
+                          int32_t i, int32_t j, int32_t off_q16[3]) {
   int32_t v[3][3][3]; /* [s][dy][dx] */
   const int32_t *ly[3] = {lo, mid, hi};
   int32_t m = 0;
@@ -90,7 +92,8 @@ static int fx_interpolate(const int32_t *lo, const int32_t *mid, const int32_t *
     if (an > ad) return 0;
   }
   while (ad >= ((int64_t)1 << 46)) {
-    det >>= 1; ad >>= 1;
+    det >>= 1;
+    ad >>= 1;
     for (int k = 0; k < 3; ++k) num[k] >>= 1;
   }
   if (det == 0) return 0;
@@ -182,4 +185,3 @@ int osv_surf_fixed_detect_layers(const osv_u32 *ii, const osv_surf_params *p, os
   *n = cnt;
   return OSV_OK;
 }
-
