@@ -9,8 +9,11 @@
 #                         instruction count
 #   bad ORGSIM ELF WORK   rtl_accel_bad_properties: each bad accel property
 #                         is refused with exit status 125 and a message
-#                         naming it; and without the accelerator the
-#                         program reports a hardware error, not a host crash
+#                         naming it; without the accelerator the program
+#                         reports a hardware error, not a host crash; and
+#                         with a 25 MHz FPGA the driver's bus timing is too
+#                         short for the block's synchroniser: the model
+#                         warns of the stale ARDY and the program fails
 set -eu
 mode=$1 orgsim=$2 elf=$3 work=$4
 rm -rf "$work"
@@ -55,6 +58,18 @@ bad)
   set -e
   grep -q 'hardware error' "$work/none.txt" || { echo "FAIL: no hardware error" >&2; exit 1; }
   echo "ok: without the accelerator: $(grep 'hardware error' "$work/none.txt" | head -1) (exit $rc)"
+  set +e
+  run --set module.camera.model=rtl --set module.accel.enabled=true \
+      --set module.accel.clock=25MHz > "$work/slow.txt" 2>&1
+  rc=$?
+  set -e
+  if [ "$rc" -eq 0 ] || ! grep -q 'ARDY of the previous access still high' "$work/slow.txt" ||
+     ! grep -q 'accel: frame 1: the accelerator failed' "$work/slow.txt"; then
+    echo "FAIL: 25 MHz FPGA: exit $rc" >&2
+    cat "$work/slow.txt" >&2
+    exit 1
+  fi
+  echo "ok: 25 MHz FPGA: stale ARDY warned, the program fails (exit $rc)"
   ;;
 *)
   echo "usage: check_accel_runs.sh skip|bad ORGSIM ELF WORK" >&2
