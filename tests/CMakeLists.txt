@@ -18,7 +18,7 @@ if(ORGSIM_WITH_SYSTEMC)
   target_compile_options(rtl_cam_timing PRIVATE -Wno-unused-parameter)
   # Unit testbenches of the camera/PPI blocks (docs/rtl.md): one CTest per
   # program so that each writes its line coverage once, for rtl_coverage.
-  foreach(block ov7670_video ppi_rx cam_ppi)
+  foreach(block ov7670_video ppi_rx cam_ppi hessian_accel)
     add_executable(rtl_${block} rtl/test_${block}.cc)
     target_link_libraries(rtl_${block} PRIVATE orgsim_rtl_${block}_cov GTest::gtest)
     target_include_directories(rtl_${block} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rtl)
@@ -33,6 +33,10 @@ if(ORGSIM_WITH_SYSTEMC)
   add_executable(rtl_bench_cam_ppi rtl/bench_cam_ppi.cc)
   target_link_libraries(rtl_bench_cam_ppi PRIVATE orgsim_rtl_cam_ppi)
   target_compile_options(rtl_bench_cam_ppi PRIVATE -Wno-unused-parameter)
+  # The accelerator's testbench compares with vision's C and shares the
+  # firmware driver's register map.
+  target_link_libraries(rtl_hessian_accel PRIVATE orgsim_vision)
+  target_include_directories(rtl_hessian_accel PRIVATE ${PROJECT_SOURCE_DIR}/firmware/runtime/include)
   # The capture example through the TLM and the RTL camera path, for every
   # output size and both sync polarities (docs/rtl.md "Equivalence").
   add_executable(rtl_camera_equivalence rtl/test_camera_equivalence.cc)
@@ -53,13 +57,36 @@ if(ORGSIM_WITH_SYSTEMC)
       endforeach()
     endforeach()
   endif()
+  # One module on the RTL camera and the FPGA accelerator through `orgsim
+  # run` (testbench/configs/single_rtl_camera_accel.yaml, docs/rtl.md).
+  if(ORGSIM_CROSS)
+    add_test(NAME rtl_config_camera_accel
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rtl/check_camera_accel.sh $<TARGET_FILE:orgsim>
+              ${PROJECT_SOURCE_DIR}/testbench/configs/single_rtl_camera_accel.yaml
+              ${CMAKE_CURRENT_BINARY_DIR}/camera_accel)
+    set_tests_properties(rtl_config_camera_accel PROPERTIES TIMEOUT 600
+                         ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+    # Skipping the accelerator's quiet clocks is exact; bad accel properties
+    # are refused (tests/rtl/check_accel_runs.sh).
+    foreach(check "skip_quiet_exact|skip" "bad_properties|bad")
+      string(REPLACE "|" ";" parts "${check}")
+      list(GET parts 0 name)
+      list(GET parts 1 mode)
+      add_test(NAME rtl_accel_${name}
+        COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rtl/check_accel_runs.sh ${mode} $<TARGET_FILE:orgsim>
+                ${ORGSIM_BFIN_DIR}/firmware/accel_camera.elf ${CMAKE_CURRENT_BINARY_DIR}/accel_${name})
+      set_tests_properties(rtl_accel_${name} PROPERTIES TIMEOUT 600
+                           ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+    endforeach()
+  endif()
   # verilator --lint-only -Wall of every block and of the top (no waivers
   # beyond the `unused_ok` wires naming the bits a block does not use).
   foreach(lint
       "camera/cam_timing.v"
       "camera/ov7670_video.sv"
       "ppi/ppi_rx.sv ppi/ppi_rx_core.sv"
-      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx_core.sv")
+      "top/cam_ppi.sv camera/ov7670_video.sv ppi/ppi_rx_core.sv"
+      "accel/hessian_accel.sv")
     separate_arguments(srcs UNIX_COMMAND "${lint}")
     list(GET srcs 0 first)
     get_filename_component(block ${first} NAME_WE)
