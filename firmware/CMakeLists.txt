@@ -29,16 +29,22 @@ target_link_libraries(bench_image.elf PRIVATE orgsim_vision)
 set_target_properties(bench_image.elf PROPERTIES RUNTIME_OUTPUT_DIRECTORY bench)
 
 # Per-frame cycle counts of the vision kernels (`orgsim bench vision`,
-# docs/vision.md "Benchmark"): bare metal on orgsim-run's operating
-# environment, with its own start-up and memory layout (frames in SDRAM or
-# in L1 data SRAM). -nostdlib: only libc's string functions and libgcc; a
-# call into newlib's system-call layer would fail to link.
+# docs/vision.md "Benchmark"): bare metal in the operating environment (a
+# platform module or orgsim-run), with its own start-up and memory layout
+# (frames in SDRAM or in L1 data SRAM). -nostdlib: only libc's string
+# functions and libgcc; a call into newlib's system-call layer would fail to
+# link. vision_bench_rc_fault.elf is the same program with sobel's status
+# forced to OSV_ERR_SCRATCH (-3), for the tests of how `orgsim bench vision`
+# and `orgsim trace` treat a kernel that returns an error.
 set(ORGSIM_VB_DIR ${CMAKE_CURRENT_SOURCE_DIR}/apps/vision_bench)
-add_executable(vision_bench.elf ${ORGSIM_VB_DIR}/crt0.S ${ORGSIM_VB_DIR}/vision_bench.c ${ORGSIM_VB_DIR}/vb_scene.c)
-target_compile_options(vision_bench.elf PRIVATE $<$<COMPILE_LANGUAGE:C>:-O2>)
-target_link_options(vision_bench.elf PRIVATE -nostartfiles -nostdlib -T ${ORGSIM_VB_DIR}/vision_bench.ld)
-target_link_libraries(vision_bench.elf PRIVATE orgsim_vision c gcc)
-set_target_properties(vision_bench.elf PROPERTIES LINK_DEPENDS ${ORGSIM_VB_DIR}/vision_bench.ld)
+foreach(vb vision_bench vision_bench_rc_fault)
+  add_executable(${vb}.elf ${ORGSIM_VB_DIR}/crt0.S ${ORGSIM_VB_DIR}/vision_bench.c ${ORGSIM_VB_DIR}/vb_scene.c)
+  target_compile_options(${vb}.elf PRIVATE $<$<COMPILE_LANGUAGE:C>:-O2>)
+  target_link_options(${vb}.elf PRIVATE -nostartfiles -nostdlib -T ${ORGSIM_VB_DIR}/vision_bench.ld)
+  target_link_libraries(${vb}.elf PRIVATE orgsim_vision c gcc)
+  set_target_properties(${vb}.elf PROPERTIES LINK_DEPENDS ${ORGSIM_VB_DIR}/vision_bench.ld)
+endforeach()
+target_compile_definitions(vision_bench_rc_fault.elf PRIVATE VB_FORCE_ERROR_KERNEL="sobel")
 
 # The bare-metal runtime for the modelled board (firmware/runtime,
 # docs/firmware.md) and its examples, each run by a CTest through `orgsim

@@ -249,7 +249,8 @@ endif()
 if(ORGSIM_CROSS AND Python3_FOUND)
   add_test(NAME orgsim_bench_vision
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_vision/check_bench_vision.py
-            --orgsim $<TARGET_FILE:orgsim> --work ${CMAKE_CURRENT_BINARY_DIR}/bench_vision)
+            --orgsim $<TARGET_FILE:orgsim> --bfin-dir ${ORGSIM_BFIN_DIR}
+            --work ${CMAKE_CURRENT_BINARY_DIR}/bench_vision)
   set_tests_properties(orgsim_bench_vision PROPERTIES TIMEOUT 600)
 endif()
 

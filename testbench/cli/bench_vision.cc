@@ -1,6 +1,7 @@
 // orgsim bench vision: the vision kernels timed on the simulated BF537
-// (firmware/apps/vision_bench), next to the thesis' hardware figures.
-#include <sys/wait.h>
+// (firmware/apps/vision_bench), next to the thesis' hardware figures. The
+// firmware runs on one platform module in this program's code
+// (platform_run.cc), as `orgsim run --firmware` would run it.
 #include <unistd.h>
 
 #include <cerrno>
@@ -23,8 +24,10 @@ namespace {
 constexpr const char* kBenchUsage =
     "usage: orgsim bench vision [options]\n"
     "\n"
-    "Runs firmware/apps/vision_bench (vision_bench.elf, bare metal) on orgsim-run\n"
-    "with the cycle model on (--environment operating --caches all --timing on)\n"
+    "Runs firmware/apps/vision_bench (vision_bench.elf, bare metal) on one\n"
+    "platform module, in-process, with the cycle model on (as `orgsim run\n"
+    "--firmware ELF --environment operating --set module.core.caches=all`:\n"
+    "both L1 caches over all external memory, SDRAM timed by the EBIU model)\n"
     "and prints, per kernel, frame size and placement of the frames, the\n"
     "simulated cycles of one frame, the time and frame rate at the chosen core\n"
     "clock, and the thesis' figure measured on the hardware where there is one\n"
@@ -43,6 +46,9 @@ constexpr const char* kBenchUsage =
     "  --hs-iterations N   Horn-Schunck iterations (default: 10)\n"
     "  --json FILE         also write the results as JSON\n"
     "  --list              list the kernels and exit\n"
+    "\n"
+    "The core runs at the platform's boot clock (500 MHz); --mhz only converts\n"
+    "cycles to ms and FPS.\n"
     "\n"
     "Exit status: 0; 1 when the firmware failed, printed no measurement or a\n"
     "kernel returned an error (status != 0: the row is still printed); 125 bad\n"
@@ -169,18 +175,18 @@ int cmd_bench_vision(int argc, char** argv) {
                  elf.c_str());
     return 126;
   }
-  std::vector<std::string> args{
-      orgsim_run_path(), "--environment", "operating", "--caches", "all", "--timing", "on", elf};
+  PlatformRunSpec spec{elf, {}, {{"module.core.caches", "all"}, {"module.core.timing", "on"}}};
   if (list) {
-    args.emplace_back("list");
+    spec.args.emplace_back("list");
   } else {
-    args.push_back("kernels=" + kernels);
-    args.push_back("sizes=" + sizes);
-    args.push_back("placements=" + placement);
-    args.push_back("hs_iterations=" + std::to_string(hs_iterations));
+    spec.args.push_back("kernels=" + kernels);
+    spec.args.push_back("sizes=" + sizes);
+    spec.args.push_back("placements=" + placement);
+    spec.args.push_back("hs_iterations=" + std::to_string(hs_iterations));
   }
-  std::string output;
-  const int status = run_child(args, &output);
+  PlatformResult run;
+  const int status = platform_run(spec, &run);
+  const std::string& output = run.console;
 
   std::vector<BenchRow> rows;
   std::vector<BenchSkip> skips;
@@ -217,6 +223,7 @@ int cmd_bench_vision(int argc, char** argv) {
   }
   for (const std::string& e : errors) std::fprintf(stderr, "orgsim bench vision: %s\n", e.c_str());
   if (status != 0) {
+    std::fputs(run.errors.c_str(), stderr);
     std::fprintf(stderr, "orgsim bench vision: vision_bench.elf exited with status %d\n", status);
     return 1;
   }
@@ -227,7 +234,7 @@ int cmd_bench_vision(int argc, char** argv) {
   }
 
   std::printf(
-      "orgsim bench vision: simulated BF537 core (orgsim-run cycle model), %g MHz;\n"
+      "orgsim bench vision: simulated BF537 module (platform, cycle model on), %g MHz;\n"
       "one frame per row, code in the I-cache, frame data not in the D-cache\n\n",
       mhz);
   std::printf("%-18s %-8s %-6s %14s %10s %9s  %s\n", "kernel", "size", "frame", "cycles", "ms",

@@ -42,6 +42,8 @@ struct PlatformResult {
 bool platform_start(const PlatformRunSpec& spec, PlatformChild* child);
 // Waits for the child; returns its exit status (also in result->status).
 int platform_wait(PlatformChild* child, PlatformResult* result);
+// platform_start then platform_wait: one run; 125 when it cannot be started.
+int platform_run(const PlatformRunSpec& spec, PlatformResult* result);
 
 // A new empty file $TMPDIR/STEM-XXXXXX (or /tmp), open as *fd.
 bool make_temp_file(const std::string& stem, std::string* path, int* fd);

@@ -1,5 +1,5 @@
 // One bare-metal firmware run on a BF537 module of the platform (models/),
-// for `orgsim trace`: the module is built and run in this program's code,
+// for `orgsim trace` and `orgsim bench vision`: the module is built and run in this program's code,
 // in a child process forked from it (SystemC elaborates one design per
 // process, and a trace runs the cycle model on and off side by side). The
 // child's console goes to a file; its totals come back over a pipe as
@@ -139,6 +139,15 @@ int platform_wait(PlatformChild* c, PlatformResult* r) {
   if (w < 0) return r->status = 125;
   r->status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r->status;
+}
+
+int platform_run(const PlatformRunSpec& spec, PlatformResult* r) {
+  PlatformChild child;
+  if (!platform_start(spec, &child)) {
+    r->errors = "cannot start the platform run\n";
+    return r->status = 125;
+  }
+  return platform_wait(&child, r);
 }
 
 }  // namespace orgsim::cli

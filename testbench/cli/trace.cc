@@ -37,10 +37,10 @@ constexpr const char* kTraceUsage =
     "\n"
     "record runs firmware/surf_ladder/surf_ladder_stepN.elf (--step) or\n"
     "firmware/vision_bench.elf (--bench vision; lists as for `orgsim bench\n"
-    "vision`, default: all kernels, 160x120, sdram,l1): the ladder on one\n"
-    "platform module (in-process), the benchmark on orgsim-run\n"
-    "(--environment operating --caches all) twice, side by side: with the cycle\n"
-    "model (cycles per stage, the run's totals) and without it (CYCLES then\n"
+    "vision`, default: all kernels, 160x120, sdram,l1) on one platform module\n"
+    "(in-process, as `orgsim run --firmware ELF --environment operating --set\n"
+    "module.core.caches=all`) twice, side by side: with the cycle model (cycles\n"
+    "per stage, the core's totals of the run) and without it (CYCLES then\n"
     "counts one per bundle: bundles per stage). Writes the trace to FILE\n"
     "(default: standard output). The `expect` lines of an existing FILE (the\n"
     "expected recognition results) are kept, and the recording must meet them.\n"
@@ -72,9 +72,8 @@ constexpr const char* kVisionBenchProgram = "firmware/vision_bench.elf";
 // The settings of a vision-bench trace that are passed on to the firmware.
 constexpr const char* kVisionBenchArgs[] = {"kernels", "sizes", "placements", "hs_iterations"};
 
-constexpr const char* kTraceSimulator = "orgsim-run --environment operating --caches all";
-// The SURF ladder's runs (platform_run.cc): what `orgsim run` would do with
-// these options; 500 MHz from the loader's boot preset.
+// The runs (platform_run.cc): what `orgsim run` would do with these options;
+// 500 MHz from the loader's boot preset.
 constexpr const char* kTracePlatform =
     "orgsim run --firmware --environment operating --set module.core.caches=all (in-process)";
 
@@ -106,71 +105,6 @@ TraceStage* trace_stage(Trace* t, const std::string& key) {
     if (s.key == key) return &s;
   }
   return nullptr;
-}
-
-// A child with stdout and stderr in temporary files.
-struct TraceChild {
-  pid_t pid = -1;
-  std::string out_path, err_path;
-};
-
-bool trace_spawn(const std::vector<std::string>& args, TraceChild* c) {
-  int fo = -1, fe = -1;
-  if (!make_temp_file("orgsim-trace", &c->out_path, &fo) ||
-      !make_temp_file("orgsim-trace", &c->err_path, &fe)) {
-    std::perror("orgsim trace: mkstemp");
-    return false;
-  }
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  c->pid = fork();
-  if (c->pid < 0) {
-    std::perror("orgsim trace: fork");
-    return false;
-  }
-  if (c->pid == 0) {
-    dup2(fo, 1);
-    dup2(fe, 2);
-    close(fo);
-    close(fe);
-    execvp(argv[0], argv.data());
-    std::fprintf(stderr, "orgsim: cannot run %s: %s\n", argv[0], std::strerror(errno));
-    _exit(127);
-  }
-  close(fo);
-  close(fe);
-  return true;
-}
-
-int trace_wait(TraceChild* c, std::string* out, std::string* err) {
-  int status = 0;
-  const pid_t r = c->pid > 0 ? waitpid(c->pid, &status, 0) : -1;
-  read_whole_file(c->out_path, out);
-  read_whole_file(c->err_path, err);
-  unlink(c->out_path.c_str());
-  unlink(c->err_path.c_str());
-  if (r < 0) return 125;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + WTERMSIG(status);
-}
-
-// The value after `name` in orgsim-run's --stats ("  cycles           123");
-// false when the statistics have no such line.
-bool trace_stats_value(const std::string& err, const char* name, uint64_t* value) {
-  std::istringstream in(err);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream ls(line);
-    std::string key;
-    uint64_t v = 0;
-    if (ls >> key && key == name && ls >> v) {
-      *value = v;
-      return true;
-    }
-  }
-  return false;
 }
 
 // Reads vision_bench's lines (firmware/apps/vision_bench/vision_bench.c):
@@ -333,12 +267,10 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
   }
   char hex[16];
   std::snprintf(hex, sizeof hex, "%08x", id);
-  const std::vector<std::string> base{
-      orgsim_run_path(), "--environment", "operating", "--caches", "all",
-      "--cpu-mhz",       "500",           "--stats"};
-  std::vector<std::string> timed = base, counted = base;
-  timed.insert(timed.end(), {"--timing", "on", elf});
-  counted.insert(counted.end(), {"--timing", "off", elf});
+  // Both programs run on one platform module (the ladder's data-flow steps
+  // use the DMA controller), in-process in two forked children side by side:
+  // with the cycle model and without it.
+  PlatformRunSpec spec{elf, {}, {{"module.core.caches", "all"}, {"module.core.timing", "on"}}};
   if (vision) {
     for (const char* key : kVisionBenchArgs) {
       const std::string* v = trace_find(bench, key);
@@ -346,72 +278,45 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
         t->error = std::string("no ") + key + " setting for the vision benchmark";
         return false;
       }
-      timed.push_back(std::string(key) + "=" + *v);
-      counted.push_back(std::string(key) + "=" + *v);
+      spec.args.push_back(std::string(key) + "=" + *v);
     }
   }
-  std::string out_a, err_a, out_b, err_b;
+  PlatformChild a, b;
+  if (!platform_start(spec, &a)) {
+    t->error = "cannot start the platform run";
+    return false;
+  }
+  spec.properties[1].second = "off";
+  if (!platform_start(spec, &b)) {
+    PlatformResult ignored;
+    platform_wait(&a, &ignored);
+    t->error = "cannot start the platform run";
+    return false;
+  }
+  PlatformResult ra, rb;
+  const int status_a = platform_wait(&a, &ra), status_b = platform_wait(&b, &rb);
+  if (status_a != 0 || status_b != 0) {
+    // The program's own report (the runtime prints faults on its console)
+    // and the platform's.
+    const PlatformResult& failed = status_a ? ra : rb;
+    const size_t keep = 2000;
+    const std::string tail = failed.console.size() > keep
+                                 ? failed.console.substr(failed.console.size() - keep)
+                                 : failed.console;
+    t->error = "the platform run exited with status " +
+               std::to_string(status_a ? status_a : status_b) + ":\n" + tail + failed.errors;
+    return false;
+  }
+  if (!ra.have_totals) {
+    t->error = "the platform run reported no totals";
+    return false;
+  }
+  const std::string& out_a = ra.console;
+  const std::string& out_b = rb.console;
   TraceStage run{"run"};
-  if (vision) {
-    TraceChild a, b;
-    if (!trace_spawn(timed, &a) || !trace_spawn(counted, &b)) {
-      t->error = "cannot start orgsim-run";
-      return false;
-    }
-    const int status_a = trace_wait(&a, &out_a, &err_a), status_b = trace_wait(&b, &out_b, &err_b);
-    if (status_a != 0 || status_b != 0) {
-      t->error = "orgsim-run exited with status " + std::to_string(status_a ? status_a : status_b) +
-                 ":\n" + (status_a ? err_a : err_b);
-      return false;
-    }
-    for (const auto& [name, value] : {std::pair<const char*, uint64_t*>{"cycles", &run.cycles},
-                                      {"bundles", &run.bundles},
-                                      {"instructions", &run.insns}}) {
-      if (!trace_stats_value(err_a, name, value)) {
-        t->error = std::string("orgsim-run --stats printed no '") + name + "' line";
-        return false;
-      }
-    }
-  } else {
-    // The SURF ladder on one platform module (its data-flow steps use the
-    // DMA controller), in-process in two forked children.
-    PlatformRunSpec spec{elf, {}, {{"module.core.caches", "all"}, {"module.core.timing", "on"}}};
-    PlatformChild a, b;
-    if (!platform_start(spec, &a)) {
-      t->error = "cannot start the platform run";
-      return false;
-    }
-    spec.properties[1].second = "off";
-    if (!platform_start(spec, &b)) {
-      PlatformResult ignored;
-      platform_wait(&a, &ignored);
-      t->error = "cannot start the platform run";
-      return false;
-    }
-    PlatformResult ra, rb;
-    const int status_a = platform_wait(&a, &ra), status_b = platform_wait(&b, &rb);
-    if (status_a != 0 || status_b != 0) {
-      // The program's own report (the runtime prints faults on its
-      // console) and the platform's.
-      const PlatformResult& failed = status_a ? ra : rb;
-      const size_t keep = 2000;
-      const std::string tail = failed.console.size() > keep
-                                   ? failed.console.substr(failed.console.size() - keep)
-                                   : failed.console;
-      t->error = "the platform run exited with status " +
-                 std::to_string(status_a ? status_a : status_b) + ":\n" + tail + failed.errors;
-      return false;
-    }
-    if (!ra.have_totals) {
-      t->error = "the platform run reported no totals";
-      return false;
-    }
-    out_a = ra.console;
-    out_b = rb.console;
-    run.cycles = ra.cycles;
-    run.bundles = ra.bundles;
-    run.insns = ra.instructions;
-  }
+  run.cycles = ra.cycles;
+  run.bundles = ra.bundles;
+  run.insns = ra.instructions;
   Trace off;
   if (vision) {
     trace_parse_vision_bench(out_a, t);
@@ -440,9 +345,7 @@ bool trace_record(const std::string& bfin_dir, const std::string& program, const
       {"program", program},
       {"program_fnv1a", hex},
       {"program_bytes", std::to_string(load_bytes)},
-      {"simulator",
-       vision ? std::string(kTraceSimulator) + " --cpu-mhz 500 --stats, --timing on and off"
-              : std::string(kTracePlatform) + ", --timing on and off"},
+      {"simulator", std::string(kTracePlatform) + ", --timing on and off"},
       {"cpu_mhz", "500"}};
   if (vision) {
     settings.emplace_back("bench", "vision");
@@ -461,7 +364,7 @@ std::string trace_text(const Trace& t) {
             "# per kernel, frame size and placement (format: traces/README.md).\n"
             "# stage KERNEL.SIZE.PLACEMENT cycles N bundles N ms T: one frame's CYCLES\n"
             "# count with the cycle model, its count without it (one per bundle), and\n"
-            "# cycles as ms at cpu_mhz. run: orgsim-run --stats totals of the run.\n"
+            "# cycles as ms at cpu_mhz. run: the platform core's totals of the run.\n"
           : "# orgsim trace: SURF recogniser on the simulated BF537, per frame and stage\n"
             "# (format: traces/README.md). stage KEY cycles N bundles N ms T: the stage's\n"
             "# CYCLES count with the cycle model, its count without it (one per bundle),\n"

@@ -7,15 +7,18 @@ too), plausible (> 0, the 320x240 frame costs more than the 160x120 one), that
 the L1 placement is measured where the frame fits and reported as skipped where
 it does not, and that the thesis column shows the figure of figures.md 3.
 
-A kernel that returns an error must make the command fail: orgsim-run behind a
-wrapper (ORGSIM_RUN) that rewrites one kernel's status to -3 (OSV_ERR_SIZE);
-`orgsim bench vision` and `orgsim trace record --bench vision` must exit 1 and
-name the kernel. (The timing baseline of the kernels is traces/vision_bench.trace,
+A kernel that returns an error must make the command fail: in a copy of the
+cross build's layout, vision_bench.elf is vision_bench_rc_fault.elf (the same
+program with sobel's status forced to -3, OSV_ERR_SCRATCH); `orgsim bench
+vision` and `orgsim trace record --bench vision` must exit 1 and name the
+kernel, and write no trace. The real program in the same layout passes (the
+layout is not what fails). (The timing baseline of the kernels is traces/vision_bench.trace,
 checked by trace_check_vision_bench.)
 """
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -42,31 +45,37 @@ def bench(orgsim, json_path):
         return out, json.load(f)
 
 
-def kernel_error(orgsim, work):
-    real = os.path.join(os.path.dirname(os.path.abspath(orgsim)), "..", "isa", "orgsim-run")
-    wrapper = os.path.join(work, "orgsim-run-rc")
-    with open(wrapper, "w") as f:
-        f.write("#!/bin/sh\n\"%s\" \"$@\" | sed 's/^vb sobel \\(.*\\) rc 0 /vb sobel \\1 rc -3 /'\n"
-                "exit 0\n" % os.path.normpath(real))
-    os.chmod(wrapper, 0o755)
-    env = dict(os.environ, ORGSIM_RUN=wrapper)
+def kernel_error(orgsim, bfin, work):
     args = ["--kernels", "sobel", "--sizes", "160x120", "--placement", "sdram"]
-    p = subprocess.run([orgsim, "bench", "vision"] + args, capture_output=True, text=True,
-                       timeout=600, env=env)
-    if p.returncode != 1 or "sobel 160x120 sdram returned status -3" not in p.stderr or \
-            "(kernel status != 0)" not in p.stdout:
-        fail(f"a kernel error should make bench vision exit 1 (got {p.returncode}):\n"
-             f"{p.stdout}\n{p.stderr}")
-    p = subprocess.run([orgsim, "trace", "record", "--bench", "vision"] + args +
-                       ["--out", os.path.join(work, "rc.trace")], capture_output=True, text=True,
-                       timeout=600, env=env)
-    if p.returncode != 1 or "kernel sobel.160x120.sdram returned status -3" not in p.stderr:
-        fail(f"a kernel error should make trace record exit 1 (got {p.returncode}): {p.stderr}")
+    layout = os.path.join(work, "bfin")
+    os.makedirs(os.path.join(layout, "firmware"), exist_ok=True)
+    target = os.path.join(layout, "firmware", "vision_bench.elf")
+    for program, want_rc in (("vision_bench.elf", 0), ("vision_bench_rc_fault.elf", 1)):
+        shutil.copyfile(os.path.join(bfin, "firmware", program), target)
+        rc, out, err = run(orgsim, ["bench", "vision", "--bfin-dir", layout] + args)
+        if want_rc == 0:
+            if rc != 0 or "(kernel status != 0)" in out:
+                fail(f"{program} in the copied layout: bench vision exited {rc}\n{out}\n{err}")
+        elif rc != 1 or "sobel 160x120 sdram returned status -3" not in err or \
+                "(kernel status != 0)" not in out:
+            fail(f"a kernel error should make bench vision exit 1 (got {rc}):\n{out}\n{err}")
+        trace = os.path.join(work, f"rc{want_rc}.trace")
+        if os.path.exists(trace):
+            os.remove(trace)
+        rc, out, err = run(orgsim, ["trace", "record", "--bench", "vision", "--bfin-dir", layout] +
+                           args + ["--out", trace])
+        if want_rc == 0:
+            if rc != 0 or not os.path.exists(trace):
+                fail(f"{program} in the copied layout: trace record exited {rc}: {err}")
+        elif rc != 1 or "kernel sobel.160x120.sdram returned status -3" not in err or \
+                os.path.exists(trace):
+            fail(f"a kernel error should make trace record exit 1 (got {rc}): {err}")
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--orgsim", required=True)
+    ap.add_argument("--bfin-dir", required=True)
     ap.add_argument("--work", required=True)
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
@@ -84,7 +93,7 @@ def main():
     if rc != 125:
         fail(f"a bad option should exit 125 (got {rc})")
 
-    kernel_error(a.orgsim, a.work)
+    kernel_error(a.orgsim, a.bfin_dir, a.work)
 
     out1, j1 = bench(a.orgsim, os.path.join(a.work, "run1.json"))
     out2, j2 = bench(a.orgsim, os.path.join(a.work, "run2.json"))

@@ -1,8 +1,8 @@
 # Trace baselines (traces/README.md): for every committed traces/surf_stepN.trace
 # (the SURF ladder; tests named stepN) and traces/vision_bench.trace (the
 # vision benchmark; tests named vision_bench),
-#   trace_check_X          `orgsim trace check` reruns the program (the ladder
-#                          on the platform, the benchmark on orgsim-run)
+#   trace_check_X          `orgsim trace check` reruns the program (on one
+#                          platform module, in-process)
 #                          and compares with the baseline (fails on a stage
 #                          slower beyond the tolerance, a stage missing or new,
 #                          a changed output or setting, an expectation not
@@ -38,13 +38,14 @@ foreach(n step1 step2)
   endif()
 endforeach()
 
-# A statistic orgsim-run does not print is an error of `trace record`, not a
-# 0: orgsim-run behind a filter that drops its `instructions` line
-# (ORGSIM_RUN), on one small vision-bench kernel.
-add_test(NAME trace_record_missing_stat
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_missing_stat.sh $<TARGET_FILE:orgsim>
-          $<TARGET_FILE:orgsim-run> ${ORGSIM_BFIN_DIR} ${CMAKE_CURRENT_BINARY_DIR}/missing_stat)
-set_tests_properties(trace_record_missing_stat PROPERTIES TIMEOUT 300)
+# The benchmark's platform runs (in-process, forked children, as the
+# ladder's): a program that faults, or one that prints no measurement, fails
+# `record` and `orgsim bench vision` with exit 1 and writes no trace; the
+# real program in the same copied layout passes.
+add_test(NAME trace_record_vision_failure
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_vision_failure.sh $<TARGET_FILE:orgsim>
+          ${ORGSIM_BFIN_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vision_failure)
+set_tests_properties(trace_record_vision_failure PROPERTIES TIMEOUT 300)
 
 # The ladder's platform runs (in-process, forked children): a program that
 # faults there fails `record` with its status and message.

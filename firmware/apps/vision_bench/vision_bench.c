@@ -1,7 +1,10 @@
 /* vision_bench: simulated per-frame cycle counts of the vision kernels on
  * the BF537 (docs/vision.md "Benchmark"; `orgsim bench vision` runs it).
  *
- * Bare metal (crt0.S, vision_bench.ld), run as
+ * Bare metal (crt0.S, vision_bench.ld), run on a platform module as
+ *   orgsim run --firmware vision_bench.elf --environment operating
+ *     --set module.core.caches=all -- ARGS
+ * (what `orgsim bench vision` and `orgsim trace` do in-process), or as
  *   orgsim-run --environment operating --caches all vision_bench.elf ARGS
  * ARGS (key=value, any order):
  *   kernels=a,b,...|all   sizes=160x120,...   placements=sdram,l1
@@ -766,6 +769,11 @@ int vb_main(const char *cl) {
         b.hs_iterations = hs_iterations;
         out_of_memory = 0;
         KERNELS[k].fn(&b);
+#ifdef VB_FORCE_ERROR_KERNEL
+        /* The test build vision_bench_rc_fault.elf: this kernel reports the
+         * error a kernel given too little scratch memory would. */
+        if (strcmp(KERNELS[k].name, VB_FORCE_ERROR_KERNEL) == 0) b.rc = OSV_ERR_SCRATCH;
+#endif
         if (out_of_memory) {
           out_str("vb-error out of SDRAM for ");
           out_str(KERNELS[k].name);
