@@ -19,6 +19,8 @@ add_library(orgsim_isa STATIC
   src/timing_rules.cc
   src/timing.cc
   src/report.cc
+  src/register_bank.cc
+  src/core_mmrs.cc
 )
 target_include_directories(orgsim_isa PUBLIC include)
 target_compile_options(orgsim_isa PRIVATE -O2)

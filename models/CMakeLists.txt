@@ -9,7 +9,6 @@ target_compile_definitions(orgsim_systemc INTERFACE SC_CPLUSPLUS=201703L)
 
 add_library(orgsim_models STATIC
   memory/ram.cc
-  common/register_bank.cc
   common/properties.cc
   common/peripheral.cc
   common/clocks.cc

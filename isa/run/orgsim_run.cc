@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "orgsim/bf537.h"
 #include "orgsim/isa/cpu.h"
 #include "orgsim/isa/disasm.h"
 #include "orgsim/isa/elf.h"
@@ -51,7 +52,7 @@ using namespace orgsim::isa;
 
 // BF537 memory map as the GNU simulator builds it (sim/bfin/machs.c).
 constexpr uint32_t kSdramSize = 128 * 1024 * 1024;  // "memory-size" default, at 0
-constexpr uint32_t kScratch = 0xFFB00000, kScratchSize = 0x1000;
+constexpr uint32_t kScratch = BF537_L1_SCRATCH, kScratchSize = BF537_L1_SCRATCH_SIZE;
 
 struct Options {
   Environment env = Environment::Virtual;
@@ -227,10 +228,10 @@ struct SystemMmrs {
     uint32_t base, size;
     uint8_t bytes[0x60];
   };
-  Stub stubs[4] = {{0xFFC00680, 0x0C, {}},
-                   {0xFFC00800, 0x60, {}},
-                   {0xFFC00900, 0x60, {}},
-                   {0xFFC03200, 0x10, {}}};
+  Stub stubs[4] = {{TIMER_ENABLE, TIMER_STATUS + 4 - TIMER_ENABLE, {}},
+                   {SPORT0_BASE, SPORT_MMR_SIZE, {}},
+                   {SPORT1_BASE, SPORT_MMR_SIZE, {}},
+                   {PORTF_FER, PORT_MUX + 4 - PORTF_FER, {}}};
 
   static AccessResult access(void* context, uint32_t addr, void* data, unsigned size, bool write,
                              uint32_t*) {
@@ -262,9 +263,10 @@ void map_memory(Memory& mem, Environment env) {
   }
   mem.map_ram(kScratch, kScratchSize);
   if (env == Environment::Operating) {
-    mem.map_ram(0xFF800000, 0x8000);   // L1 data bank A (SRAM + cache ways)
-    mem.map_ram(0xFF900000, 0x8000);   // L1 data bank B
-    mem.map_ram(0xFFA00000, 0x14000);  // L1 instruction A, B and cache
+    mem.map_ram(BF537_L1_DATA_A, BF537_L1_DATA_SIZE);  // L1 data bank A (SRAM + cache ways)
+    mem.map_ram(BF537_L1_DATA_B, BF537_L1_DATA_SIZE);  // L1 data bank B
+    // L1 instruction A, B and cache, one block as in the GNU simulator.
+    mem.map_ram(BF537_L1_CODE, BF537_L1_CODE_CACHE + BF537_L1_CODE_CACHE_SIZE - BF537_L1_CODE);
   }
   // The GNU simulator leaves an EMUEXCPT at 0 (a jump to 0 stops there).
   const uint16_t emuexcpt = 0x0025;

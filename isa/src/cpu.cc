@@ -6,49 +6,38 @@
 #include <new>
 
 #include "exec.h"
+#include "orgsim/bf537.h"
+#include "orgsim/isa/cplb.h"
 #include "timing_params.h"
 
 namespace orgsim::isa {
 
 namespace {
-constexpr uint32_t kCoreMmrBase = 0xFFE00000;
-constexpr uint32_t kSystemMmrBase = 0xFFC00000;
+constexpr uint32_t kCoreMmrBase = BF537_COREMMR_BASE;
+constexpr uint32_t kSystemMmrBase = BF537_SYSMMR_BASE;
 
-// Core MMRs (Blackfin Programming Reference, "Core MMR Assignments").
-constexpr uint32_t kMmuBase = 0xFFE00000, kMmuEnd = 0xFFE02000;
-constexpr uint32_t kEvt0 = 0xFFE02000;
-constexpr uint32_t kEvtOverride = 0xFFE02100;
-constexpr uint32_t kImask = 0xFFE02104;
-constexpr uint32_t kIpend = 0xFFE02108;
-constexpr uint32_t kIlat = 0xFFE0210C;
-constexpr uint32_t kIprio = 0xFFE02110;
-constexpr uint32_t kTcntl = 0xFFE03000;
-constexpr uint32_t kTperiod = 0xFFE03004;
-constexpr uint32_t kTscale = 0xFFE03008;
-constexpr uint32_t kTcount = 0xFFE0300C;
-constexpr uint32_t kDspid = 0xFFE05000;
-constexpr uint32_t kDbgstat = 0xFFE05008;
-constexpr uint32_t kTbufctl = 0xFFE06000;
-constexpr uint32_t kTbufstat = 0xFFE06004;
-constexpr uint32_t kTbuf = 0xFFE06100;
-
-// MMU register indexes (offset / 4 from 0xFFE00000).
-constexpr unsigned kSramBase = 0x000 / 4, kDmemControl = 0x004 / 4, kDcplbStatus = 0x008 / 4,
-                   kDcplbFaultAddr = 0x00C / 4, kDcplbAddr = 0x100 / 4, kDcplbData = 0x200 / 4,
-                   kDtestCommand = 0x300 / 4, kDtestData = 0x400 / 4, kImemControl = 0x1004 / 4,
-                   kIcplbStatus = 0x1008 / 4, kIcplbFaultAddr = 0x100C / 4, kIcplbAddr = 0x1100 / 4,
-                   kIcplbData = 0x1200 / 4, kItestCommand = 0x1300 / 4, kItestData = 0x1400 / 4;
-constexpr uint32_t kEnCplb = 1u << 1;
-constexpr uint32_t CPLB_VALID = 1u << 0, CPLB_USER_RD = 1u << 2, CPLB_USER_WR = 1u << 3,
-                   CPLB_SUPV_WR = 1u << 4, CPLB_DIRTY = 1u << 7, CPLB_L1_CHBL = 1u << 12,
-                   CPLB_WT = 1u << 14;
+// The MMU registers the core's checks use, as indexes into mmu[] (the core
+// MMRs themselves: core_mmrs.cc; addresses: orgsim/bf537.h).
+constexpr unsigned kSramBase = BF537_MMU_INDEX(SRAM_BASE_ADDRESS),
+                   kDmemControl = BF537_MMU_INDEX(DMEM_CONTROL),
+                   kDcplbStatus = BF537_MMU_INDEX(DCPLB_STATUS),
+                   kDcplbFaultAddr = BF537_MMU_INDEX(DCPLB_FAULT_ADDR),
+                   kDcplbAddr = BF537_MMU_INDEX(DCPLB_ADDR0),
+                   kDcplbData = BF537_MMU_INDEX(DCPLB_DATA0),
+                   kImemControl = BF537_MMU_INDEX(IMEM_CONTROL),
+                   kIcplbStatus = BF537_MMU_INDEX(ICPLB_STATUS),
+                   kIcplbFaultAddr = BF537_MMU_INDEX(ICPLB_FAULT_ADDR),
+                   kIcplbAddr = BF537_MMU_INDEX(ICPLB_ADDR0),
+                   kIcplbData = BF537_MMU_INDEX(ICPLB_DATA0);
+constexpr uint32_t kEnCplb = DMEM_ENDCPLB;  // ENDCPLB and ENICPLB: the same bit
+static_assert(DMEM_ENDCPLB == IMEM_ENICPLB);
 
 constexpr uint32_t IPEND_EMU = 1u << 0, IPEND_RST = 1u << 1, IPEND_IRPTEN = 1u << 4;
-constexpr uint32_t kUnmaskable = 0x001F, kMaskable = 0xFFE0;
+constexpr uint32_t kUnmaskable = Cpu::kImaskUnmaskable, kMaskable = Cpu::kImaskMaskable;
 constexpr int kUser = 16;  // "level" of user mode in priority comparisons
 
 // TCNTL bits.
-constexpr uint32_t TMPWR = 1u << 0, TMREN = 1u << 1, TAUTORLD = 1u << 2, TINT = 1u << 3;
+constexpr uint32_t TAUTORLD = TCNTL_TAUTORLD, TINT = TCNTL_TINT;
 
 // HWERRCAUSE values (SEQSTAT[18:14]).
 constexpr unsigned HWERR_EXTERN_ADDR = 0x03, HWERR_RAISE_5 = 0x18;
@@ -285,7 +274,7 @@ int Cpu::check_access(uint32_t addr, unsigned size, bool write, bool insn) {
   const bool supv = s.supervisor;
   const bool dag1 = parallel_ && slot_ == 2 && !insn;
   const bool l1 = (addr & 0xFF000000) == 0xFF000000;
-  const bool l1_code = (addr & 0xFFF00000) == 0xFFA00000;
+  const bool l1_code = (addr & 0xFFF00000) == BF537_L1_CODE;
   // Implicit rules: 3 misaligned, 1 protection, 0 miss, 4 hardware error,
   // -1 valid, -2 no opinion.
   int implicit = -2;
@@ -307,17 +296,11 @@ int Cpu::check_access(uint32_t addr, unsigned size, bool write, bool insn) {
   uint32_t faults = 0;
   bool violation = false;
   if (control & kEnCplb) {
-    static constexpr uint32_t kPageSizes[4] = {0x400, 0x1000, 0x100000, 0x400000};
-    const uint32_t* addrs = &mmu[insn ? kIcplbAddr : kDcplbAddr];
     const uint32_t* datas = &mmu[insn ? kIcplbData : kDcplbData];
-    hits = 0;
-    for (unsigned n = 0; n < 16; ++n) {
-      const uint32_t data = datas[n];
-      if (!(data & CPLB_VALID)) continue;
-      const uint64_t lo = addrs[n], hi = lo + kPageSizes[(data >> 16) & 3];
-      if (addr < lo || addr >= hi) continue;
-      ++hits;
-      faults |= 1u << n;
+    faults = cplb_hits(&mmu[insn ? kIcplbAddr : kDcplbAddr], datas, addr);
+    hits = __builtin_popcount(faults);
+    for (uint32_t rest = faults; rest; rest &= rest - 1) {
+      const uint32_t data = datas[__builtin_ctz(rest)];
       if (write) {
         if (!supv && !(data & CPLB_USER_WR)) violation = true;
         if (supv && !(data & CPLB_SUPV_WR)) violation = true;
@@ -769,135 +752,6 @@ void Cpu::timer_expire() {
     timer_running_ = false;
   }
   raise_interrupt(IVG_IVTMR);
-}
-
-bool Cpu::core_mmr_access(uint32_t addr, void* data, unsigned size, bool write) {
-  if (size != 4 || (addr & 3)) return false;
-  uint32_t value = 0;
-  if (write) std::memcpy(&value, data, 4);
-  uint32_t* reg = nullptr;
-  if (addr >= kMmuBase && addr < kMmuEnd) {
-    const unsigned idx = (addr - kMmuBase) / 4;
-    const auto in = [idx](unsigned base, unsigned n) { return idx >= base && idx < base + n; };
-    const bool cplb =
-        in(kDcplbAddr, 16) || in(kDcplbData, 16) || in(kIcplbAddr, 16) || in(kIcplbData, 16);
-    const bool control = idx == kDmemControl || idx == kImemControl;
-    const bool test = idx == kDtestCommand || idx == kItestCommand;
-    if (write) {
-      if (cplb || control || test || in(kDtestData, 2) || in(kItestData, 2)) {
-        mmu[idx] = value;
-        mmu_dirty_ = true;
-        return true;
-      }
-      // Status, fault address and SRAM base registers ignore writes.
-      return idx == kSramBase || idx == kDcplbStatus || idx == kDcplbFaultAddr ||
-             idx == kImemControl - 1 || idx == kIcplbStatus || idx == kIcplbFaultAddr;
-    }
-    const bool readable = cplb || control || test || in(kDtestData, 3) || in(kItestData, 3) ||
-                          idx == kSramBase || idx == kDcplbStatus || idx == kDcplbFaultAddr ||
-                          idx == kImemControl - 1 || idx == kIcplbStatus || idx == kIcplbFaultAddr;
-    if (!readable) return false;
-    std::memcpy(data, &mmu[idx], 4);
-    return true;
-  }
-  if (addr >= kEvt0 && addr < kEvt0 + 16 * 4) {
-    reg = &evt[(addr - kEvt0) / 4];
-  } else {
-    switch (addr) {
-      case kEvtOverride: reg = &evt_override; break;
-      case kImask:
-        if (write) {
-          imask = (value & kMaskable) | (imask & kUnmaskable);
-          return true;
-        }
-        reg = &imask;
-        break;
-      case kIpend:
-        if (write) return true;  // read-only
-        reg = &ipend;
-        break;
-      case kIlat:
-        if (write) {
-          ilat &= ~(value & 0xFFEE);  // write 1 to clear, except EMU and IRPTEN
-          return true;
-        }
-        reg = &ilat;
-        break;
-      case kIprio:
-        if (write) {
-          iprio = value & kUnmaskable;
-          return true;
-        }
-        reg = &iprio;
-        break;
-      case kTcntl:
-        if (write) {
-          const bool was = (tcntl & (TMPWR | TMREN)) == (TMPWR | TMREN);
-          tcntl = value;  // TINT is sticky but not write-1-to-clear
-          const bool now = (tcntl & (TMPWR | TMREN)) == (TMPWR | TMREN);
-          if (now && !was) timer_start();
-          if (!now) timer_running_ = false;
-          return true;
-        }
-        reg = &tcntl;
-        break;
-      case kTperiod:
-        if (write) {
-          tperiod = tcount = value;  // writes are mirrored into TCOUNT
-          return true;
-        }
-        reg = &tperiod;
-        break;
-      case kTscale:
-        if (write) {
-          // Rescales a timer that TCNTL has enabled, even one that expired.
-          tscale = value;
-          if ((tcntl & (TMPWR | TMREN)) == (TMPWR | TMREN)) timer_start();
-          return true;
-        }
-        reg = &tscale;
-        break;
-      case kTcount: reg = &tcount; break;
-      case kDspid:
-        if (write) return true;
-        reg = &dspid;
-        break;
-      case kDbgstat:
-        if (write) return true;
-        reg = &dbgstat;
-        break;
-      case kTbufctl: reg = &tbufctl; break;
-      case kTbufstat:
-        if (write) return true;
-        value = uint32_t(std::min(tbuf_top_ - tbuf_bottom_, 16));
-        std::memcpy(data, &value, 4);
-        return true;
-      case kTbuf: {
-        // Reads pop the newest entry: destination first, then source.
-        if (write) return true;
-        value = 0;
-        if (tbuf_top_ != tbuf_bottom_) {
-          const TraceEntry& e = tbuf_[(tbuf_top_ - 1) & 63];
-          if (tbuf_mid_) {
-            value = e.src;
-            --tbuf_top_;
-          } else {
-            value = e.dst;
-          }
-          tbuf_mid_ = !tbuf_mid_;
-        }
-        std::memcpy(data, &value, 4);
-        return true;
-      }
-      default: return false;  // no register there: illegal access
-    }
-  }
-  if (write) {
-    *reg = value;
-  } else {
-    std::memcpy(data, reg, 4);
-  }
-  return true;
 }
 
 // --- execution ----------------------------------------------------------------

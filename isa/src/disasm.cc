@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "exec.h"
+#include "orgsim/bf537.h"
 
 namespace orgsim::isa {
 
@@ -477,7 +478,7 @@ bool dis_LDIMMhalf(Slot& s, uint16_t iw0, uint16_t iw1) {
   if (S || Z) {
     emit(s, ";\t\t/*\t\t", kReg32[r], "=0x", hexdigits(value), value_dec, " */");
   } else {
-    const bool pointer_below_mmr = grp == 1 && value < 0xFFC00000u;
+    const bool pointer_below_mmr = grp == 1 && value < BF537_SYSMMR_BASE;
     emit(s, ";\t\t/* (", dec(sext(hword, 16), 3), ")\t", kReg32[r], "=0x", hexdigits(value),
          pointer_below_mmr ? "" : value_dec, " */");
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "orgsim/bf537.h"
+#include "orgsim/isa/cplb.h"
 #include "timing_params.h"
 
 namespace orgsim::isa {
@@ -10,16 +12,26 @@ namespace {
 
 using namespace timing;
 
-// BF537 memory map (Hardware Reference, "Memory Map").
-constexpr uint32_t kL1CodeBase = 0xFFA00000, kL1CodeEnd = 0xFFA14000;
-constexpr uint32_t kL1DataEnd = 0xFFA00000;  // banks A and B below, from 0xFF800000
-constexpr uint32_t kScratchBase = 0xFFB00000, kScratchEnd = 0xFFB01000;
-constexpr uint32_t kSystemMmrBase = 0xFFC00000, kCoreMmrBase = 0xFFE00000;
+// BF537 memory map (Hardware Reference, "Memory Map"; orgsim/bf537.h).
+constexpr uint32_t kL1CodeBase = BF537_L1_CODE,
+                   kL1CodeEnd = BF537_L1_CODE_CACHE + BF537_L1_CODE_CACHE_SIZE;
+constexpr uint32_t kL1DataEnd = BF537_L1_CODE;  // banks A and B below, from BF537_L1_DATA_A
+constexpr uint32_t kScratchBase = BF537_L1_SCRATCH,
+                   kScratchEnd = BF537_L1_SCRATCH + BF537_L1_SCRATCH_SIZE;
+constexpr uint32_t kSystemMmrBase = BF537_SYSMMR_BASE, kCoreMmrBase = BF537_COREMMR_BASE;
 
-// MMU register indexes (offset / 4 from 0xFFE00000), as in cpu.cc.
-constexpr unsigned kDmemControl = 0x004 / 4, kDcplbAddr = 0x100 / 4, kDcplbData = 0x200 / 4,
-                   kImemControl = 0x1004 / 4, kIcplbAddr = 0x1100 / 4, kIcplbData = 0x1200 / 4;
-constexpr uint32_t kCplbPageBytes[4] = {0x400, 0x1000, 0x100000, 0x400000};
+// The core's MMU registers, indexes into its mmu[] words.
+constexpr unsigned kDmemControl = BF537_MMU_INDEX(DMEM_CONTROL),
+                   kDcplbAddr = BF537_MMU_INDEX(DCPLB_ADDR0),
+                   kDcplbData = BF537_MMU_INDEX(DCPLB_DATA0),
+                   kImemControl = BF537_MMU_INDEX(IMEM_CONTROL),
+                   kIcplbAddr = BF537_MMU_INDEX(ICPLB_ADDR0),
+                   kIcplbData = BF537_MMU_INDEX(ICPLB_DATA0);
+
+// timing_params.h keeps its numbers literal (one per docs/timing.md row,
+// read by tests/timing/run_calibration.py); they are the map's.
+static_assert(kL1DataBankA == BF537_L1_DATA_A && kL1DataBankB == BF537_L1_DATA_B &&
+              kL1DataBankBytes == BF537_L1_DATA_SIZE);
 
 bool in_l1(uint32_t addr) { return addr >= kL1DataBankA; }
 
@@ -114,9 +126,9 @@ void TimingModel::configure_from_mmu(const uint32_t* mmu) {
   if (ictl.locked_ways != ictl_.locked_ways) icache_.set_locked_ways(ictl.locked_ways);
   ictl_ = ictl;
   dctl_ = dctl;
-  icplbs_on_ = mmu[kImemControl] & l1::kImemEnicplb;
-  dcplbs_on_ = mmu[kDmemControl] & l1::kDmemEndcplb;
-  for (unsigned n = 0; n < 16; ++n) {
+  icplbs_on_ = mmu[kImemControl] & IMEM_ENICPLB;
+  dcplbs_on_ = mmu[kDmemControl] & DMEM_ENDCPLB;
+  for (unsigned n = 0; n < CPLB_ENTRIES; ++n) {
     icplb_addr_[n] = mmu[kIcplbAddr + n];
     icplb_data_[n] = mmu[kIcplbData + n];
     dcplb_addr_[n] = mmu[kDcplbAddr + n];
@@ -124,31 +136,18 @@ void TimingModel::configure_from_mmu(const uint32_t* mmu) {
   }
 }
 
-namespace {
-// The CPLB descriptor covering addr, or 0 (invalid) when none does.
-uint32_t cplb_for(const uint32_t* addrs, const uint32_t* datas, uint32_t addr) {
-  for (unsigned n = 0; n < 16; ++n) {
-    const uint32_t data = datas[n];
-    if (!(data & l1::kCplbValid)) continue;
-    const uint64_t lo = addrs[n], hi = lo + kCplbPageBytes[(data >> 16) & 3];
-    if (addr >= lo && addr < hi) return data;
-  }
-  return 0;
-}
-}  // namespace
-
 CachePolicy TimingModel::insn_policy(uint32_t addr) {
   if (mode_ == CacheMode::Off) return {};
   if (mode_ == CacheMode::AllCached) return {true, false, false, false};
   if (!ictl_.enabled) return {};
-  return icache_policy(ictl_, cplb_for(icplb_addr_, icplb_data_, addr));
+  return icache_policy(ictl_, cplb_data_for(icplb_addr_, icplb_data_, addr));
 }
 
 CachePolicy TimingModel::data_policy(uint32_t addr) {
   if (mode_ == CacheMode::Off) return {};
   if (mode_ == CacheMode::AllCached) return {true, true, true, false};
   if (!dctl_.enabled) return {};
-  return dcache_policy(dctl_, cplb_for(dcplb_addr_, dcplb_data_, addr));
+  return dcache_policy(dctl_, cplb_data_for(dcplb_addr_, dcplb_data_, addr));
 }
 
 uint32_t TimingModel::external(uint32_t addr, unsigned bytes, bool write, bool line_fill) {

@@ -36,6 +36,7 @@ void Peripheral::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& del
     case BusError::None: tx.set_response_status(tlm::TLM_OK_RESPONSE); break;
     case BusError::NoRegister: tx.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE); break;
     case BusError::WrongWidth: tx.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE); break;
+    case BusError::ReadOnly: tx.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE); break;
   }
 }
 

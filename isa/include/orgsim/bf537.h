@@ -32,19 +32,30 @@
 #define BF537_SYSMMR_END 0xFFE00000u
 #define BF537_COREMMR_BASE 0xFFE00000u
 
-/* ---- core MMRs (ADSP-BF53x/BF56x Programming Reference) ---------------- */
+/* ---- core MMRs (ADSP-BF53x/BF56x Programming Reference) ----------------
+ * The ISS serves them (isa/src/core_mmrs.cc, as a register bank); the
+ * memory-management block 0xFFE00000-0xFFE01FFF is kept as words indexed by
+ * offset / 4 (BF537_MMU_INDEX). */
+#define SRAM_BASE_ADDRESS 0xFFE00000u
 #define DMEM_CONTROL 0xFFE00004u
 #define DCPLB_STATUS 0xFFE00008u
 #define DCPLB_FAULT_ADDR 0xFFE0000Cu
 #define DCPLB_ADDR0 0xFFE00100u /* n: + 4 * n, 16 entries */
 #define DCPLB_DATA0 0xFFE00200u
+#define DTEST_COMMAND 0xFFE00300u
+#define DTEST_DATA0 0xFFE00400u /* DTEST_DATA1: + 4 */
 #define IMEM_CONTROL 0xFFE01004u
 #define ICPLB_STATUS 0xFFE01008u
 #define ICPLB_FAULT_ADDR 0xFFE0100Cu
 #define ICPLB_ADDR0 0xFFE01100u
 #define ICPLB_DATA0 0xFFE01200u
+#define ITEST_COMMAND 0xFFE01300u
+#define ITEST_DATA0 0xFFE01400u
+#define BF537_MMU_END 0xFFE02000u
+#define BF537_MMU_INDEX(addr) (((addr) - BF537_COREMMR_BASE) / 4u)
 #define CPLB_ENTRIES 16
 #define EVT0 0xFFE02000u /* EVTn: + 4 * n */
+#define EVT_OVERRIDE 0xFFE02100u
 #define IMASK 0xFFE02104u
 #define IPEND 0xFFE02108u
 #define ILAT 0xFFE0210Cu
@@ -53,13 +64,24 @@
 #define TPERIOD 0xFFE03004u
 #define TSCALE 0xFFE03008u
 #define TCOUNT 0xFFE0300Cu
+#define DSPID 0xFFE05000u
+#define DBGSTAT 0xFFE05008u
+#define TBUFCTL 0xFFE06000u
+#define TBUFSTAT 0xFFE06004u
+#define TBUF 0xFFE06100u
 /* IMEM_CONTROL / DMEM_CONTROL */
 #define IMEM_ENICPLB 0x0002u
 #define IMEM_IMC 0x0004u
+#define IMEM_ILOC_SHIFT 3 /* ILOC[3:0]: lock way 0..3 */
+#define IMEM_ILOC_MASK 0x0078u
+#define IMEM_LRUPRIRST 0x2000u
 #define DMEM_ENDCPLB 0x0002u
+#define DMEM_DMC_SHIFT 2
+#define DMEM_DMC_MASK 0x000Cu
 #define DMEM_DMC_AB_SRAM 0x0000u
 #define DMEM_DMC_ACACHE_BSRAM 0x0008u
 #define DMEM_DMC_AB_CACHE 0x000Cu
+#define DMEM_DCBS 0x0010u /* with two cache banks: bank by address bit 23 (else 14) */
 /* ICPLB_DATA / DCPLB_DATA */
 #define CPLB_VALID 0x00000001u
 #define CPLB_LOCK 0x00000002u
@@ -75,6 +97,8 @@
 #define PAGE_SIZE_4KB 0x00010000u
 #define PAGE_SIZE_1MB 0x00020000u
 #define PAGE_SIZE_4MB 0x00030000u
+#define PAGE_SIZE_MASK 0x00030000u
+#define PAGE_SIZE_SHIFT 16
 /* TCNTL */
 #define TCNTL_TMPWR 0x0001u
 #define TCNTL_TMREN 0x0002u
@@ -217,6 +241,11 @@
 #define UART_LCR_STP 0x20u
 #define UART_LCR_SB 0x40u
 #define UART_MCR_LOOP_ENA 0x10u
+
+/* ---- SPORTs (not modelled; orgsim-run reads their registers as 0) ------ */
+#define SPORT0_BASE 0xFFC00800u
+#define SPORT1_BASE 0xFFC00900u
+#define SPORT_MMR_SIZE 0x60u
 
 /* ---- SPI -------------------------------------------------------------- */
 #define SPI_CTL 0xFFC00500u

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "orgsim/bf537.h"
+
 namespace orgsim::isa {
 
 struct CacheGeometry {
@@ -119,26 +121,26 @@ class SetAssocCache {
 
 // --- L1 configuration from the memory-control MMRs and CPLB descriptors --------------------
 // Bit positions: ADSP-BF53x/BF56x Programming Reference, Memory chapter (IMEM_CONTROL,
-// DMEM_CONTROL, ICPLB_DATA/DCPLB_DATA); the same values are in libgloss def_LPBlackfin.h and in
-// the GNU sim dv-bfin_mmu.h.
+// DMEM_CONTROL, ICPLB_DATA/DCPLB_DATA); the one copy is orgsim/bf537.h (the same values are
+// in libgloss def_LPBlackfin.h and in the GNU sim dv-bfin_mmu.h). Typed names for C++ here.
 namespace l1 {
-// IMEM_CONTROL (0xFFE01004)
-constexpr uint32_t kImemEnicplb = 1u << 1;  // ENICPLB: ICPLBs enabled
-constexpr uint32_t kImemImc = 1u << 2;      // IMC: L1 code memory is cache
-constexpr unsigned kImemIlocShift = 3;      // ILOC[3:0], bits 6:3: lock way 0..3
-constexpr uint32_t kImemLruprirst = 1u << 13;
-// DMEM_CONTROL (0xFFE00004)
-constexpr uint32_t kDmemEndcplb = 1u << 1;  // ENDCPLB: DCPLBs enabled
-constexpr unsigned kDmemDmcShift = 2;       // DMC, bits 3:2
-constexpr uint32_t kDmemDcbs = 1u << 4;     // DCBS: bank select by address bit 23 (else 14)
+// IMEM_CONTROL
+constexpr uint32_t kImemEnicplb = IMEM_ENICPLB;       // ENICPLB: ICPLBs enabled
+constexpr uint32_t kImemImc = IMEM_IMC;               // IMC: L1 code memory is cache
+constexpr unsigned kImemIlocShift = IMEM_ILOC_SHIFT;  // ILOC[3:0], bits 6:3: lock way 0..3
+constexpr uint32_t kImemLruprirst = IMEM_LRUPRIRST;
+// DMEM_CONTROL
+constexpr uint32_t kDmemEndcplb = DMEM_ENDCPLB;     // ENDCPLB: DCPLBs enabled
+constexpr unsigned kDmemDmcShift = DMEM_DMC_SHIFT;  // DMC, bits 3:2
+constexpr uint32_t kDmemDcbs = DMEM_DCBS;           // DCBS: bank select by address bit 23 (else 14)
 // xCPLB_DATA
-constexpr uint32_t kCplbValid = 1u << 0;
-constexpr uint32_t kCplbLock = 1u << 1;
-constexpr uint32_t kCplbDirty = 1u << 7;
-constexpr uint32_t kCplbLruprio = 1u << 8;  // ICPLB only
-constexpr uint32_t kCplbL1Chbl = 1u << 12;  // cacheable in L1
-constexpr uint32_t kCplbWt = 1u << 14;      // DCPLB: write-through (else write-back)
-constexpr uint32_t kCplbL1Aow = 1u << 15;   // DCPLB: allocate on write-through writes
+constexpr uint32_t kCplbValid = CPLB_VALID;
+constexpr uint32_t kCplbLock = CPLB_LOCK;
+constexpr uint32_t kCplbDirty = CPLB_DIRTY;
+constexpr uint32_t kCplbLruprio = CPLB_LRUPRIO;  // ICPLB only
+constexpr uint32_t kCplbL1Chbl = CPLB_L1_CHBL;   // cacheable in L1
+constexpr uint32_t kCplbWt = CPLB_WT;            // DCPLB: write-through (else write-back)
+constexpr uint32_t kCplbL1Aow = CPLB_L1_AOW;     // DCPLB: allocate on write-through writes
 }  // namespace l1
 
 struct ICacheControl {

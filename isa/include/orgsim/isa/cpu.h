@@ -17,10 +17,15 @@
 #include <memory>
 #include <string>
 
+#include "orgsim/bf537.h"
 #include "orgsim/isa/decode.h"
 #include "orgsim/isa/memory.h"
 #include "orgsim/isa/state.h"
 #include "orgsim/isa/timing.h"
+
+namespace orgsim {
+class RegisterBank;
+}
 
 namespace orgsim::isa {
 
@@ -306,14 +311,17 @@ class Cpu {
   // Core clocks the last bundle took; the core timer and CYCLES advance by it.
   uint32_t cycle_delay = 1;
 
-  // Core MMR block (0xFFE00000 and up); false for an invalid access.
+  // Core MMR block (0xFFE00000 and up, core_mmrs.cc); false for an invalid
+  // access (no register there, not 32 bits, or a write the register refuses).
   bool core_mmr_access(uint32_t addr, void* data, unsigned size, bool write);
 
-  static constexpr unsigned kImemControlIndex = 0x1004 / 4;  // IMEM_CONTROL in mmu[]
-  static constexpr uint32_t kEnIcplb = 1u << 1;              // IMEM_CONTROL.ENICPLB
-  static constexpr unsigned kDmemControlIndex = 0x004 / 4;   // DMEM_CONTROL in mmu[]
-  static constexpr uint32_t kEnDcplb = 1u << 1;              // DMEM_CONTROL.ENDCPLB
-  static constexpr uint32_t kL1CodeBase = 0xFFA00000;
+  static constexpr unsigned kImemControlIndex = BF537_MMU_INDEX(IMEM_CONTROL);  // in mmu[]
+  static constexpr uint32_t kEnIcplb = IMEM_ENICPLB;
+  static constexpr unsigned kDmemControlIndex = BF537_MMU_INDEX(DMEM_CONTROL);  // in mmu[]
+  static constexpr uint32_t kEnDcplb = DMEM_ENDCPLB;
+  static constexpr uint32_t kL1CodeBase = BF537_L1_CODE;
+  // IMASK: bits 4:0 (EMU, RST, NMI, EVX, IVHW) stay set; writes change 15:5.
+  static constexpr uint32_t kImaskUnmaskable = 0x001F, kImaskMaskable = 0xFFE0;
 
   // The public state, for semantic routines and debuggers.
   CpuState s;
@@ -504,7 +512,16 @@ class Cpu {
   uint32_t dbgstat = 0;
   uint32_t tbufctl = 0;  // trace unit control (TBUFPWR | TBUFEN | TBUFOVF | TBUFCMPLP)
   // Memory management unit MMRs, 0xFFE00000-0xFFE01FFF, indexed by offset / 4.
-  uint32_t mmu[0x2000 / 4] = {};
+  uint32_t mmu[(BF537_MMU_END - BF537_COREMMR_BASE) / 4] = {};
+
+ private:
+  // The core MMRs as a register bank over the fields above (core_mmrs.cc),
+  // built at the first core MMR access.
+  struct RegisterBankDeleter {
+    void operator()(RegisterBank* bank) const;
+  };
+  std::unique_ptr<RegisterBank, RegisterBankDeleter> core_mmrs_;
+  void build_core_mmrs();
 };
 
 }  // namespace orgsim::isa

@@ -8,6 +8,8 @@
 #include <array>
 #include <cstdint>
 
+#include "orgsim/bf537.h"
+
 namespace orgsim::isa {
 
 // SDRAM controller settings, times in SCLK cycles.
@@ -88,14 +90,14 @@ struct ExtMemoryStats {
   uint64_t mmr_accesses = 0;
 };
 
-// Address map (BF537): SDRAM from 0 (EBSZ bytes), async banks 0-3 at 0x20000000 + n MB,
-// system MMRs 0xFFC00000-0xFFDFFFFF.
+// Address map (BF537, orgsim/bf537.h): SDRAM from 0 (EBSZ bytes), async banks 0-3 at
+// 0x20000000 + n MB, system MMRs 0xFFC00000-0xFFDFFFFF.
 class ExtMemoryModel {
  public:
-  static constexpr uint32_t kAsyncBase = 0x20000000;
-  static constexpr uint32_t kAsyncBankBytes = 0x00100000;
-  static constexpr uint32_t kSysMmrBase = 0xFFC00000;
-  static constexpr uint32_t kSysMmrEnd = 0xFFE00000;
+  static constexpr uint32_t kAsyncBase = BF537_ASYNC_BASE;
+  static constexpr uint32_t kAsyncBankBytes = BF537_ASYNC_BANK_SIZE;
+  static constexpr uint32_t kSysMmrBase = BF537_SYSMMR_BASE;
+  static constexpr uint32_t kSysMmrEnd = BF537_SYSMMR_END;
   static constexpr uint32_t kLineBytes = 32;
 
   ExtMemoryModel() { configure(ExtMemoryConfig{}); }

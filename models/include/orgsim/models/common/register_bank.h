@@ -1,95 +1,15 @@
-// Memory-mapped registers as data: every peripheral model declares its
-// registers (name, offset, width, reset value, access) in a table and hangs
-// behaviour on read/write callbacks, in the manner of VCML's reg<T>, instead
-// of a hand-written address switch. The bank also implements the bus rules
-// of the BF537 system MMRs: an access of the wrong width or to an offset with
-// no register is a bus error (the core then takes a hardware-error
-// interrupt, HWERRCAUSE "system MMR error").
+// The register-bank mechanism of the peripheral models: the one the core
+// MMRs use too, in isa/ (orgsim/register_bank.h, no SystemC), under the
+// models' names.
 #pragma once
 
-#include <cstdint>
-#include <deque>
-#include <functional>
-#include <string>
-#include <vector>
+#include "orgsim/register_bank.h"
 
 namespace orgsim::models {
-
-enum class Access : uint8_t {
-  ReadWrite,
-  ReadOnly,   // writes are ignored (the Hardware Reference: no effect)
-  WriteOnly,  // reads return 0
-  W1C,        // writing 1 clears a bit (status registers); reads as stored
-};
-
-struct RegisterSpec {
-  const char* name;
-  uint32_t offset;  // from the peripheral's base
-  uint8_t width;    // bytes: 2 or 4 (the width the bus requires)
-  uint32_t reset;
-  Access access = Access::ReadWrite;
-  uint32_t writable = 0xFFFFFFFF;  // bits a write can change (others keep their value)
-};
-
-class Register {
- public:
-  explicit Register(const RegisterSpec& spec) : spec_(spec), value_(spec.reset) {}
-
-  const char* name() const { return spec_.name; }
-  uint32_t offset() const { return spec_.offset; }
-  unsigned width() const { return spec_.width; }
-  uint32_t reset_value() const { return spec_.reset; }
-  Access access() const { return spec_.access; }
-
-  // The stored value, without side effects (models, debuggers, tests).
-  uint32_t get() const { return value_; }
-  void set(uint32_t v) { value_ = v & mask(); }
-  void set_bits(uint32_t bits) { set(value_ | bits); }
-  void clear_bits(uint32_t bits) { set(value_ & ~bits); }
-  void reset() { value_ = spec_.reset; }
-  uint32_t mask() const { return spec_.width == 4 ? 0xFFFFFFFFu : 0xFFFFu; }
-
-  // A bus read: on_read (if any) supplies the value, else the stored one.
-  std::function<uint32_t()> on_read;
-  // A bus write, after the access rule has produced the new stored value;
-  // `old` is the value before, `written` the raw data on the bus.
-  std::function<void(uint32_t old, uint32_t written)> on_write;
-  // Replaces the access rule: the callback decides what is stored.
-  std::function<void(uint32_t written)> on_raw_write;
-
-  uint32_t bus_read() const;
-  void bus_write(uint32_t data);
-
- private:
-  RegisterSpec spec_;
-  uint32_t value_;
-};
-
-// Why a bus access failed (for the log line and the response status).
-enum class BusError : uint8_t { None, NoRegister, WrongWidth };
-
-class RegisterBank {
- public:
-  explicit RegisterBank(std::string owner) : owner_(std::move(owner)) {}
-  // Registers keep their addresses (a deque): models hold references.
-  void add(const std::vector<RegisterSpec>& table);
-  Register& add(const RegisterSpec& spec);
-
-  Register& operator[](uint32_t offset);  // throws std::out_of_range: a model bug
-  Register* find(uint32_t offset);
-  Register* find(const std::string& name);
-  const std::deque<Register>& registers() const { return regs_; }
-  const std::string& owner() const { return owner_; }
-
-  // One bus access of `size` bytes at `offset` (data little-endian).
-  BusError access(uint32_t offset, void* data, unsigned size, bool write);
-  void reset();
-
- private:
-  std::string owner_;
-  std::deque<Register> regs_;
-};
-
-const char* bus_error_name(BusError e);
-
+using orgsim::Access;
+using orgsim::bus_error_name;
+using orgsim::BusError;
+using orgsim::Register;
+using orgsim::RegisterBank;
+using orgsim::RegisterSpec;
 }  // namespace orgsim::models
