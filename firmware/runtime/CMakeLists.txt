@@ -22,6 +22,17 @@ target_compile_options(orgsim_runtime PRIVATE $<$<COMPILE_LANGUAGE:C>:-O2 -ffunc
 set_source_files_properties(src/boot.c PROPERTIES
   COMPILE_OPTIONS "-fno-tree-loop-distribute-patterns;-fno-builtin")
 
+# runtime.ld from runtime.ld.in through the C preprocessor, so that its L1
+# regions come from orgsim/bf537.h (-undef: no predefined `bfin` to turn
+# OUTPUT_ARCH(bfin) into OUTPUT_ARCH(1)).
+set(ORGSIM_RT_LD ${CMAKE_CURRENT_BINARY_DIR}/runtime.ld CACHE INTERNAL "")
+add_custom_command(OUTPUT ${ORGSIM_RT_LD}
+  COMMAND ${CMAKE_C_COMPILER} -E -P -undef -x c -DORGSIM_BF537_PLAIN_NUMBERS
+          -I${ORGSIM_SOURCE_DIR}/isa/include ${ORGSIM_RT_DIR}/runtime.ld.in -o ${ORGSIM_RT_LD}
+  DEPENDS ${ORGSIM_RT_DIR}/runtime.ld.in ${ORGSIM_SOURCE_DIR}/isa/include/orgsim/bf537.h
+  COMMENT "runtime.ld from runtime.ld.in and orgsim/bf537.h")
+add_custom_target(orgsim_runtime_ld DEPENDS ${ORGSIM_RT_LD})
+
 function(orgsim_bare_app target)
   add_executable(${target} ${ARGN})
   target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:C>:-O2>)
@@ -29,9 +40,10 @@ function(orgsim_bare_app target)
                              ${ORGSIM_SOURCE_DIR}/isa/include)
   # The runtime and newlib in one group: newlib's stdio calls the
   # runtime's system calls (_write, _sbrk...), which call back into libc.
-  target_link_options(${target} PRIVATE -nostartfiles -nostdlib -T ${ORGSIM_RT_DIR}/runtime.ld
+  target_link_options(${target} PRIVATE -nostartfiles -nostdlib -T ${ORGSIM_RT_LD}
                       -Wl,-u,__start -Wl,--gc-sections -Wl,--no-warn-rwx-segments)
   target_link_libraries(${target} PRIVATE -Wl,--start-group orgsim_runtime c m gcc
                         -Wl,--end-group)
-  set_target_properties(${target} PROPERTIES LINK_DEPENDS ${ORGSIM_RT_DIR}/runtime.ld)
+  set_target_properties(${target} PROPERTIES LINK_DEPENDS ${ORGSIM_RT_LD})
+  add_dependencies(${target} orgsim_runtime_ld)
 endfunction()

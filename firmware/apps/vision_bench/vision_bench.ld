@@ -1,5 +1,7 @@
-/* Memory layout of vision_bench.elf (bare metal, orgsim-run --environment
- * operating --caches all; see docs/vision.md "Benchmark").
+/* Memory layout of vision_bench.elf (bare metal in the operating
+ * environment: a platform module with module.core.caches=all, as `orgsim
+ * bench vision` runs it, or orgsim-run --environment operating --caches
+ * all; see docs/vision.md "Benchmark").
  *
  * Code, constants, data, heap and stack in SDRAM, as under uClinux on the
  * SRV-1 (32 MB board SDRAM, thesis 3.1.1); the first 4 KB stay free so that
@@ -8,7 +10,7 @@
  *
  * L1 data SRAM for frames placed in L1: with the data cache on, bank A's
  * upper 16 KB (0xFF804000-0xFF807FFF) are cache ways (DMEM_CONTROL
- * ACACHE_BSRAM, which is how orgsim-run's --caches all behaves: one 16 KB
+ * ACACHE_BSRAM, which is how caches=all behaves: one 16 KB
  * data cache bank). The program may use bank A's lower 16 KB and all 32 KB
  * of bank B. The 4 KB scratchpad holds the command line; not used. */
 OUTPUT_FORMAT("elf32-bfin")

@@ -12,25 +12,35 @@
 #ifndef ORGSIM_BF537_H
 #define ORGSIM_BF537_H
 
+/* Unsigned constants in C and C++; plain numbers where the header is read
+ * by the assembler or, through the C preprocessor with
+ * ORGSIM_BF537_PLAIN_NUMBERS, by a linker script (firmware/runtime/
+ * runtime.ld.in). Only the memory map below uses it. */
+#if defined(__ASSEMBLER__) || defined(ORGSIM_BF537_PLAIN_NUMBERS)
+#define BF537_U(x) x
+#else
+#define BF537_U(x) x##u
+#endif
+
 /* ---- memory map ------------------------------------------------------- */
-#define BF537_SDRAM_BASE 0x00000000u
-#define BF537_ASYNC_BASE 0x20000000u /* banks 0-3, 1 MB each */
-#define BF537_ASYNC_BANK_SIZE 0x00100000u
-#define BF537_BOOTROM_BASE 0xEF000000u
-#define BF537_BOOTROM_SIZE 0x00000800u
-#define BF537_L1_DATA_A 0xFF800000u /* 16 KB SRAM + 16 KB SRAM/cache */
-#define BF537_L1_DATA_B 0xFF900000u
-#define BF537_L1_DATA_SIZE 0x00008000u
-#define BF537_L1_DATA_CACHE_OFFSET 0x00004000u
-#define BF537_L1_CODE 0xFFA00000u /* A 32 KB + B 16 KB SRAM */
-#define BF537_L1_CODE_SIZE 0x0000C000u
-#define BF537_L1_CODE_CACHE 0xFFA10000u /* 16 KB SRAM/cache */
-#define BF537_L1_CODE_CACHE_SIZE 0x00004000u
-#define BF537_L1_SCRATCH 0xFFB00000u
-#define BF537_L1_SCRATCH_SIZE 0x00001000u
-#define BF537_SYSMMR_BASE 0xFFC00000u
-#define BF537_SYSMMR_END 0xFFE00000u
-#define BF537_COREMMR_BASE 0xFFE00000u
+#define BF537_SDRAM_BASE BF537_U(0x00000000)
+#define BF537_ASYNC_BASE BF537_U(0x20000000) /* banks 0-3, 1 MB each */
+#define BF537_ASYNC_BANK_SIZE BF537_U(0x00100000)
+#define BF537_BOOTROM_BASE BF537_U(0xEF000000)
+#define BF537_BOOTROM_SIZE BF537_U(0x00000800)
+#define BF537_L1_DATA_A BF537_U(0xFF800000) /* 16 KB SRAM + 16 KB SRAM/cache */
+#define BF537_L1_DATA_B BF537_U(0xFF900000)
+#define BF537_L1_DATA_SIZE BF537_U(0x00008000)
+#define BF537_L1_DATA_CACHE_OFFSET BF537_U(0x00004000)
+#define BF537_L1_CODE BF537_U(0xFFA00000) /* A 32 KB + B 16 KB SRAM */
+#define BF537_L1_CODE_SIZE BF537_U(0x0000C000)
+#define BF537_L1_CODE_CACHE BF537_U(0xFFA10000) /* 16 KB SRAM/cache */
+#define BF537_L1_CODE_CACHE_SIZE BF537_U(0x00004000)
+#define BF537_L1_SCRATCH BF537_U(0xFFB00000)
+#define BF537_L1_SCRATCH_SIZE BF537_U(0x00001000)
+#define BF537_SYSMMR_BASE BF537_U(0xFFC00000)
+#define BF537_SYSMMR_END BF537_U(0xFFE00000)
+#define BF537_COREMMR_BASE BF537_U(0xFFE00000)
 
 /* ---- core MMRs (ADSP-BF53x/BF56x Programming Reference) ----------------
  * The ISS serves them (isa/src/core_mmrs.cc, as a register bank); the
