@@ -124,7 +124,7 @@ void Cpu::reset(uint32_t entry) {
   mmu_dirty_ = true;
   event_cycles_ = idle_cycles_ = 0;
   std::memset(mmu, 0, sizeof mmu);
-  mmu[kSramBase] = 0xFF800000;
+  mmu[kSramBase] = BF537_L1_DATA_A;
   mmu[kDmemControl] = 1;
   mmu[kImemControl] = 1;
   exit_code_ = 0;
@@ -296,11 +296,14 @@ int Cpu::check_access(uint32_t addr, unsigned size, bool write, bool insn) {
   uint32_t faults = 0;
   bool violation = false;
   if (control & kEnCplb) {
+    const uint32_t* addrs = &mmu[insn ? kIcplbAddr : kDcplbAddr];
     const uint32_t* datas = &mmu[insn ? kIcplbData : kDcplbData];
-    faults = cplb_hits(&mmu[insn ? kIcplbAddr : kDcplbAddr], datas, addr);
-    hits = __builtin_popcount(faults);
-    for (uint32_t rest = faults; rest; rest &= rest - 1) {
-      const uint32_t data = datas[__builtin_ctz(rest)];
+    hits = 0;
+    for (unsigned n = 0; n < CPLB_ENTRIES; ++n) {
+      const uint32_t data = datas[n];
+      if (!cplb_covers(addrs[n], data, addr)) continue;
+      ++hits;
+      faults |= 1u << n;
       if (write) {
         if (!supv && !(data & CPLB_USER_WR)) violation = true;
         if (supv && !(data & CPLB_SUPV_WR)) violation = true;

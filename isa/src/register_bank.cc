@@ -51,6 +51,15 @@ Register& RegisterBank::add(const RegisterSpec& spec, uint32_t* storage) {
 }
 
 Register* RegisterBank::find(uint32_t offset) {
+  // Small banks (most peripherals): a scan of the packed (offset, register)
+  // pairs is the cheapest; large ones (the DMA controller, the EMAC, the
+  // core MMRs): a binary search.
+  if (by_offset_.size() <= 16) {
+    for (const auto& [off, reg] : by_offset_) {
+      if (off == offset) return reg;
+    }
+    return nullptr;
+  }
   const auto at = std::lower_bound(by_offset_.begin(), by_offset_.end(), offset,
                                    [](const auto& e, uint32_t off) { return e.first < off; });
   return at != by_offset_.end() && at->first == offset ? at->second : nullptr;

@@ -12,8 +12,8 @@ namespace {
 
 using sc_core::sc_time;
 
-constexpr uint32_t kBase = 0xFFC00B00u;  // DMA_TC_PER is at +0x0C
-constexpr uint32_t kSize = 0x500u;       // to the end of MDMA_S1 (0xFFC01000)
+constexpr uint32_t kBase = DMA_TC_PER - 0x0Cu;  // the traffic-control block's page
+constexpr uint32_t kSize = MDMA_S1_BASE + DMA_CHANNEL_STRIDE - kBase;  // to the end of MDMA_S1
 constexpr uint16_t kFlowMask = 0x7000;
 constexpr uint16_t kNdsizeMask = 0x0F00;
 constexpr uint16_t kWdsizeMask = 0x000C;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "orgsim/bf537.h"
 #include "orgsim/isa/elf.h"
 
 namespace orgsim::models::ldr {
@@ -23,8 +24,8 @@ constexpr uint16_t kPPortMask = 0x0600;   // its port (F, G, H)
 constexpr uint16_t kCompressed = 0x2000;  // compressed payload (not supported here)
 constexpr uint16_t kFinal = 0x8000;       // the last block: the boot ROM then starts the program
 constexpr unsigned kHeaderBytes = 10;
-constexpr uint32_t kStartResVect = 0xFFA00000u;
-constexpr uint32_t kStartNoResVect = 0xFFA08000u;
+constexpr uint32_t kStartResVect = BF537_L1_CODE;
+constexpr uint32_t kStartNoResVect = BF537_L1_CODE + 0x8000u;
 
 struct BlockHeader {
   uint32_t address = 0;
