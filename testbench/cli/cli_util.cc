@@ -24,7 +24,8 @@ std::string self_dir() {
 }
 
 std::string orgsim_run_path() {
-  // ORGSIM_RUN overrides (tests use it to put a doctored simulator in between).
+  // ORGSIM_RUN overrides (another build of the ISS; `orgsim demo` and
+  // `orgsim run` without --firmware start it).
   if (const char* env = std::getenv("ORGSIM_RUN"); env && *env) return env;
   // Build tree: testbench/orgsim and isa/orgsim-run; install: side by side.
   const std::string dir = self_dir();
