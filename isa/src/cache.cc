@@ -38,14 +38,9 @@ void SetAssocCache::configure(const CacheGeometry& g) {
   locked_ = 0;
   clock_ = 0;
   lines_.assign(size_t(sets_) * g.ways, Line{});
+  most_recent_.resize(sets_);
+  for (uint32_t set = 0; set < sets_; ++set) most_recent_[set] = set * g.ways;
   stats_ = {};
-}
-
-uint32_t SetAssocCache::set_index(uint32_t addr) const {
-  const uint32_t in_sub = (addr >> line_shift_) & (sets_per_sub_ - 1);
-  if (subbanks_ == 1) return in_sub;
-  const uint32_t sub = (addr >> sub_shift_) & (subbanks_ - 1);
-  return sub * sets_per_sub_ + in_sub;
 }
 
 int SetAssocCache::find(uint32_t addr) const {
@@ -95,7 +90,7 @@ CacheResult SetAssocCache::allocate(uint32_t addr, bool prio) {
   l.valid = true;
   l.dirty = false;
   l.prio = prio;
-  touch(l);
+  touch(size_t(v));
   r.fill = true;
   r.resident = true;
   ++stats_.fills;
@@ -103,13 +98,21 @@ CacheResult SetAssocCache::allocate(uint32_t addr, bool prio) {
 }
 
 CacheResult SetAssocCache::read(uint32_t addr, bool lru_priority) {
+  bool dirty;
+  if (read_if_most_recent(addr, lru_priority, dirty)) {
+    CacheResult r;
+    r.hit = true;
+    r.resident = true;
+    r.dirty = dirty;
+    return r;
+  }
   ++stats_.reads;
   const int i = find(addr);
   if (i >= 0) {
     ++stats_.hits;
     Line& l = lines_[size_t(i)];
     l.prio = l.prio || lru_priority;
-    touch(l);
+    touch(size_t(i));
     CacheResult r;
     r.hit = true;
     r.resident = true;
@@ -136,7 +139,7 @@ CacheResult SetAssocCache::write(uint32_t addr, bool write_back_policy, bool all
   }
   if (i >= 0) {
     Line& l = lines_[size_t(i)];
-    touch(l);
+    touch(size_t(i));
     if (write_back_policy) {
       l.dirty = true;
     } else {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "timing_fast.h"
 #include "timing_params.h"
 
 namespace orgsim::isa {
@@ -11,7 +12,6 @@ namespace {
 using namespace timing;
 
 // BF537 memory map (Hardware Reference, "Memory Map").
-constexpr uint32_t kL1CodeBase = 0xFFA00000, kL1CodeEnd = 0xFFA14000;
 constexpr uint32_t kL1DataEnd = 0xFFA00000;  // banks A and B below, from 0xFF800000
 constexpr uint32_t kScratchBase = 0xFFB00000, kScratchEnd = 0xFFB01000;
 constexpr uint32_t kSystemMmrBase = 0xFFC00000, kCoreMmrBase = 0xFFE00000;

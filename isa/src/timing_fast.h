@@ -8,6 +8,12 @@
 
 namespace orgsim::isa {
 
+namespace timing {
+// L1 instruction memory (BF537 Hardware Reference, "Memory Map"): fetched
+// without a stall, never through the instruction cache.
+constexpr uint32_t kL1CodeBase = 0xFFA00000, kL1CodeEnd = 0xFFA14000;
+}  // namespace timing
+
 // A store data_stall() would charge nothing and change nothing for but the
 // hit count: every store at or above L1 data (posted to system MMRs), one a
 // platform reported, and one to the data-cache line the last cached access
@@ -21,14 +27,35 @@ bool TimingModel::store_costs_nothing(const DataAccess& a) {
   return true;
 }
 
+// A fetch that leaves the fetch block (after a taken branch, or into the
+// next line) which fetch_stall() would charge nothing for: with every
+// fetch cached, a bundle within one line outside L1 code that is the line
+// used last in its instruction-cache set (a hit that changes only the
+// counts). It makes that fetch's changes; false: it changed nothing.
+bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
+  const uint32_t line = pc & ~31u;
+  bool dirty;
+  if (!fetch_all_cached_ || ((pc + len - 1) & ~31u) != line ||
+      (pc >= timing::kL1CodeBase && pc < timing::kL1CodeEnd) ||
+      !icache_.read_if_most_recent(line, false, dirty)) {
+    return false;
+  }
+  fetch_block_mask_ = ~31u;
+  last_fetch_block_ = line;
+  return true;
+}
+
 [[gnu::always_inline]] inline uint32_t TimingModel::retire_as(RetireKind kind,
                                                               const BundleTiming& t, uint32_t pc,
                                                               unsigned len, bool branched,
                                                               const DataAccess* accesses,
                                                               unsigned count) {
+  // (A fetch made here and then left to retire_full() is one it does not
+  // make again: the fetch block matches then.)
   if (kind != RetireKind::Full && !((t.reads | t.addr_reads) & pending_) &&
-      (pc & fetch_block_mask_) == last_fetch_block_ &&
-      ((pc + len - 1) & fetch_block_mask_) == last_fetch_block_) {
+      (((pc & fetch_block_mask_) == last_fetch_block_ &&
+        ((pc + len - 1) & fetch_block_mask_) == last_fetch_block_) ||
+       fetch_costs_nothing(pc, len))) {
     switch (kind) {
       case RetireKind::Simple:
         if (branched || count > 1) break;

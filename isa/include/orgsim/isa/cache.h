@@ -3,6 +3,7 @@
 // position here has a row in docs/timing.md ("L1 caches").
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -55,7 +56,12 @@ class SetAssocCache {
   void configure(const CacheGeometry& g);
   const CacheGeometry& geometry() const { return geom_; }
   uint32_t sets() const { return sets_; }
-  uint32_t set_index(uint32_t addr) const;
+  uint32_t set_index(uint32_t addr) const {
+    const uint32_t in_sub = (addr >> line_shift_) & (sets_per_sub_ - 1);
+    if (subbanks_ == 1) return in_sub;
+    const uint32_t sub = (addr >> sub_shift_) & (subbanks_ - 1);
+    return sub * sets_per_sub_ + in_sub;
+  }
   uint32_t line_addr(uint32_t addr) const { return addr & ~(geom_.line_bytes - 1); }
 
   // A read (load or instruction fetch). lru_priority: the line is marked "keep" (ICPLB LRUPRIO):
@@ -82,6 +88,19 @@ class SetAssocCache {
   // LRUPRIORST: clears every line's LRU priority mark.
   void clear_lru_priority();
 
+  // A read of the line used last in its set, if it is that one: a hit that
+  // changes the counts and the LRU-priority mark only (true LRU orders a set
+  // by last use, and that line is last already, so touching it again changes
+  // no victim choice). False: nothing changed, read() it.
+  bool read_if_most_recent(uint32_t addr, bool lru_priority, bool& dirty) {
+    Line& l = lines_[most_recent_[set_index(addr)]];
+    if (!l.valid || l.tag != line_addr(addr)) return false;
+    l.prio = l.prio || lru_priority;
+    count_hit(false);
+    dirty = l.dirty;
+    return true;
+  }
+
   // A hit on the line the previous access used (the caller knows it is the
   // most recent in its set, so only the statistics change).
   void count_hit(bool write) {
@@ -103,7 +122,10 @@ class SetAssocCache {
   // Picks the way to refill in the set of addr; -1 when every way is locked.
   int choose_victim(uint32_t set) const;
   CacheResult allocate(uint32_t addr, bool prio);
-  void touch(Line& l) { l.last_use = ++clock_; }
+  void touch(std::size_t i) {
+    lines_[i].last_use = ++clock_;
+    most_recent_[i / geom_.ways] = uint32_t(i);
+  }
 
   CacheGeometry geom_{};
   uint32_t sets_ = 0;
@@ -114,6 +136,8 @@ class SetAssocCache {
   uint64_t locked_ = 0;
   uint64_t clock_ = 0;
   std::vector<Line> lines_;  // sets_ * ways, set-major
+  // Per set, the index in lines_ of the line touched last (valid or not).
+  std::vector<uint32_t> most_recent_;
   CacheStats stats_{};
 };
 

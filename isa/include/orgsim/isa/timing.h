@@ -86,6 +86,7 @@ class TimingModel {
   void reset();
   void set_cache_mode(CacheMode m) {
     mode_ = m;
+    fetch_all_cached_ = m == CacheMode::AllCached;
     last_dline_ = kNoLine;  // its policy may differ now
   }
   CacheMode cache_mode() const { return mode_; }
@@ -143,6 +144,7 @@ class TimingModel {
 
  private:
   uint32_t fetch_stall(uint32_t pc, unsigned len);
+  inline bool fetch_costs_nothing(uint32_t pc, unsigned len);
   uint64_t hazard_wait(const BundleTiming& t, RegMask waiting, uint64_t start);
   void note_late_results(const BundleTiming& t, uint64_t end);
   uint32_t memory_stalls(const DataAccess* accesses, unsigned count, uint64_t end);
@@ -155,6 +157,7 @@ class TimingModel {
   CachePolicy insn_policy(uint32_t addr);
 
   CacheMode mode_ = CacheMode::FromMmrs;
+  bool fetch_all_cached_ = false;  // mode_ == AllCached: every fetch outside L1 code is cached
   ExternalTiming external_;
   ExtMemoryModel ext_;
   SetAssocCache icache_;
