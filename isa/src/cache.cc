@@ -216,12 +216,6 @@ CachePolicy dcache_policy(const DCacheControl& ctl, uint32_t d) {
   return p;
 }
 
-unsigned dcache_bank(const DCacheControl& ctl, uint32_t addr) {
-  if (ctl.cache_banks < 2) return 0;
-  const unsigned bit = ctl.select_bit23 ? 23 : 14;
-  return ((addr >> bit) & 1) ? 0 : 1;  // the select bit set picks bank A
-}
-
 CacheGeometry bf537_icache_geometry() { return {16 * 1024, 4, 32, 4 * 1024}; }
 CacheGeometry bf537_dcache_bank_geometry() { return {16 * 1024, 2, 32, 4 * 1024}; }
 

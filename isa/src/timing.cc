@@ -14,7 +14,7 @@ using namespace timing;
 // BF537 memory map (Hardware Reference, "Memory Map").
 constexpr uint32_t kL1DataEnd = 0xFFA00000;  // banks A and B below, from 0xFF800000
 constexpr uint32_t kScratchBase = 0xFFB00000, kScratchEnd = 0xFFB01000;
-constexpr uint32_t kSystemMmrBase = 0xFFC00000, kCoreMmrBase = 0xFFE00000;
+constexpr uint32_t kCoreMmrBase = 0xFFE00000;
 
 // MMU register indexes (offset / 4 from 0xFFE00000), as in cpu.cc.
 constexpr unsigned kDmemControl = 0x004 / 4, kDcplbAddr = 0x100 / 4, kDcplbData = 0x200 / 4,
@@ -75,9 +75,10 @@ BundleTiming bundle_timing(const Bundle& b) {
 TimingModel::RetireKind TimingModel::retire_kind(const BundleTiming& t) {
   if (t.simple) return RetireKind::Simple;
   if (t.late_addr_writes | t.mac_writes) return RetireKind::Full;
-  // Loads are left to retire_full(): streams through arrays rarely hit the
-  // last data-cache line, and the failed test cost more than the hits saved.
-  if (t.flow == Flow::None || t.load_writes) return RetireKind::Full;
+  if (t.flow == Flow::None) {
+    return t.load_writes && t.cycles == 1 ? RetireKind::Load : RetireKind::Full;
+  }
+  if (t.load_writes) return RetireKind::Full;
   switch (t.flow) {
     case Flow::CondBranch: return RetireKind::CondBranch;
     case Flow::Jump:

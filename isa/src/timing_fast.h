@@ -12,6 +12,7 @@ namespace timing {
 // L1 instruction memory (BF537 Hardware Reference, "Memory Map"): fetched
 // without a stall, never through the instruction cache.
 constexpr uint32_t kL1CodeBase = 0xFFA00000, kL1CodeEnd = 0xFFA14000;
+constexpr uint32_t kSystemMmrBase = 0xFFC00000;  // system MMRs up to the core MMRs
 }  // namespace timing
 
 // A store data_stall() would charge nothing and change nothing for but the
@@ -27,6 +28,27 @@ bool TimingModel::store_costs_nothing(const DataAccess& a) {
   return true;
 }
 
+// A load data_stall() would charge nothing for, making its changes: one
+// at or above L1 data outside the system MMRs, and, with everything cached
+// (the policy without a CPLB search), a read of the line the last cached
+// access used or of the line used last in its set (a hit: only the counts
+// and the last line change). False: it changed nothing.
+bool TimingModel::load_costs_nothing(const DataAccess& a) {
+  if (a.addr >= timing::kL1DataBankA) return a.addr < timing::kSystemMmrBase;
+  if (!all_cached_ || a.platform_cycles) return false;
+  const unsigned bank = dcache_bank(dctl_, a.addr);
+  const uint32_t line = (a.addr & ~31u) | bank;
+  if (line == last_dline_) {
+    dcache_[bank].count_hit(false);
+    return true;
+  }
+  bool dirty;
+  if (!dcache_[bank].read_if_most_recent(a.addr, false, dirty)) return false;
+  last_dline_ = line;
+  last_dline_dirty_ = dirty;
+  return true;
+}
+
 // A fetch that leaves the fetch block (after a taken branch, or into the
 // next line) which fetch_stall() would charge nothing for: with every
 // fetch cached, a bundle within one line outside L1 code that is the line
@@ -35,7 +57,7 @@ bool TimingModel::store_costs_nothing(const DataAccess& a) {
 bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
   const uint32_t line = pc & ~31u;
   bool dirty;
-  if (!fetch_all_cached_ || ((pc + len - 1) & ~31u) != line ||
+  if (!all_cached_ || ((pc + len - 1) & ~31u) != line ||
       (pc >= timing::kL1CodeBase && pc < timing::kL1CodeEnd) ||
       !icache_.read_if_most_recent(line, false, dirty)) {
     return false;
@@ -84,6 +106,20 @@ bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
         pending_ &= ~t.writes;
         now_ += t.cycles;
         return t.cycles;
+      case RetireKind::Load:
+        // note_late_results() for loads alone, at the end of this cycle.
+        if (branched || count != 1 || accesses[0].write || !load_costs_nothing(accesses[0])) break;
+        ++stats_.bundles;
+        ++now_;
+        pending_ &= ~t.writes;
+        for (RegMask m = t.load_writes; m; m &= m - 1) {
+          const unsigned r = unsigned(__builtin_ctzll(m));
+          data_ready_[r] = now_ + timing::kLoadToDregUseStall;
+          addr_ready_[r] = now_ + timing::kLoadToAddrRegStall;
+          addr_cause_[r] = Stall::AddrRegLoad;
+          pending_ |= treg_bit(r);
+        }
+        return 1;
       default: break;
     }
   }

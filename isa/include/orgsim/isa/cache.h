@@ -191,7 +191,11 @@ CachePolicy icache_policy(const ICacheControl& ctl, uint32_t icplb_data);
 CachePolicy dcache_policy(const DCacheControl& ctl, uint32_t dcplb_data);
 
 // Which data bank (0 = A, 1 = B) caches addr. With one cache bank always A.
-unsigned dcache_bank(const DCacheControl& ctl, uint32_t addr);
+inline unsigned dcache_bank(const DCacheControl& ctl, uint32_t addr) {
+  if (ctl.cache_banks < 2) return 0;
+  const unsigned bit = ctl.select_bit23 ? 23 : 14;
+  return ((addr >> bit) & 1) ? 0 : 1;  // the select bit set picks bank A
+}
 
 // BF537 geometries: 16 KB 4-way instruction cache; each data bank 16 KB 2-way; 32-byte lines,
 // 4 KB sub-banks.

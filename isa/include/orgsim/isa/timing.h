@@ -86,7 +86,7 @@ class TimingModel {
   void reset();
   void set_cache_mode(CacheMode m) {
     mode_ = m;
-    fetch_all_cached_ = m == CacheMode::AllCached;
+    all_cached_ = m == CacheMode::AllCached;
     last_dline_ = kNoLine;  // its policy may differ now
   }
   CacheMode cache_mode() const { return mode_; }
@@ -123,6 +123,7 @@ class TimingModel {
     Simple,      // BundleTiming::simple: no access, or one store
     CondBranch,  // IF CC JUMP, nothing late
     Flow,        // JUMP, CALL, RTS (immediate or through a register), nothing late
+    Load,        // one cycle, no flow change, late results of loads only
   };
   static RetireKind retire_kind(const BundleTiming& t);
   // retire() for a bundle of kind `kind` (src/timing_fast.h).
@@ -149,6 +150,7 @@ class TimingModel {
   void note_late_results(const BundleTiming& t, uint64_t end);
   uint32_t memory_stalls(const DataAccess* accesses, unsigned count, uint64_t end);
   inline bool store_costs_nothing(const DataAccess& a);
+  inline bool load_costs_nothing(const DataAccess& a);
   uint32_t data_stall(const DataAccess& a);
   uint32_t bank_conflicts(const DataAccess* accesses, unsigned count);
   uint32_t l1_subbank(uint32_t addr);
@@ -157,7 +159,9 @@ class TimingModel {
   CachePolicy insn_policy(uint32_t addr);
 
   CacheMode mode_ = CacheMode::FromMmrs;
-  bool fetch_all_cached_ = false;  // mode_ == AllCached: every fetch outside L1 code is cached
+  // mode_ == AllCached: every fetch outside L1 code, every data access
+  // below L1 data cached (data: write-back, allocating).
+  bool all_cached_ = false;
   ExternalTiming external_;
   ExtMemoryModel ext_;
   SetAssocCache icache_;
