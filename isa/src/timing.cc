@@ -110,7 +110,7 @@ void TimingModel::reset() {
   now_ = 0;
   std::fill(std::begin(data_ready_), std::end(data_ready_), 0);
   std::fill(std::begin(addr_ready_), std::end(addr_ready_), 0);
-  pending_ = 0;
+  pending_data_ = pending_addr_ = 0;
   last_dline_ = kNoLine;
   last_fetch_block_ = 1;
   fetch_block_mask_ = ~31u;
@@ -278,9 +278,7 @@ uint32_t TimingModel::retire_full(const BundleTiming& t, uint32_t pc, unsigned l
   // Register hazards: the bundle issues when its last operand is ready.
   // Only registers still waiting for a late result can hold it back.
   uint64_t issue = start;
-  if (const RegMask waiting = (t.reads | t.addr_reads) & pending_) {
-    issue = hazard_wait(t, waiting, start);
-  }
+  if (waits(t)) issue = hazard_wait(t, start);
   ++stats_.bundles;
   uint64_t end = issue + 1;
   // Flow changes and multi-cycle instructions.
@@ -317,47 +315,54 @@ uint32_t TimingModel::retire_full(const BundleTiming& t, uint32_t pc, unsigned l
   }
 
   // Results: when later bundles may use what this one wrote.
-  pending_ &= ~t.writes;
+  written(t);
   if (t.load_writes | t.late_addr_writes | t.mac_writes) note_late_results(t, end);
   now_ = end;
   return uint32_t(end - start);
 }
 
-uint64_t TimingModel::hazard_wait(const BundleTiming& t, RegMask waiting, uint64_t start) {
+uint64_t TimingModel::hazard_wait(const BundleTiming& t, uint64_t start) {
   uint64_t issue = start;
   Stall cause = Stall::DataHazard;
-  for_each_bit(waiting & t.reads, [&](unsigned r) { issue = std::max(issue, data_ready_[r]); });
-  for_each_bit(waiting & t.addr_reads, [&](unsigned r) {
+  const RegMask data_waiting = t.reads & pending_data_, addr_waiting = t.addr_reads & pending_addr_;
+  for_each_bit(data_waiting, [&](unsigned r) { issue = std::max(issue, data_ready_[r]); });
+  for_each_bit(addr_waiting, [&](unsigned r) {
     if (addr_ready_[r] > issue) {
       issue = addr_ready_[r];
       cause = addr_cause_[r];
     }
   });
   // Registers whose results are in by now wait for nothing any more.
-  for_each_bit(waiting, [&](unsigned r) {
-    if (data_ready_[r] <= start && addr_ready_[r] <= start) pending_ &= ~treg_bit(r);
+  for_each_bit(data_waiting, [&](unsigned r) {
+    if (data_ready_[r] <= start) pending_data_ &= ~treg_bit(r);
+  });
+  for_each_bit(addr_waiting, [&](unsigned r) {
+    if (addr_ready_[r] <= start) pending_addr_ &= ~treg_bit(r);
   });
   if (issue > start) stats_.stall[unsigned(cause)] += issue - start;
   return issue;
 }
 
+// A result is on its way while its ready cycle is later than the end of
+// this bundle (where the next one starts).
 void TimingModel::note_late_results(const BundleTiming& t, uint64_t end) {
   for_each_bit(t.load_writes, [&](unsigned r) {
     data_ready_[r] = end + kLoadToDregUseStall;
     addr_ready_[r] = end + kLoadToAddrRegStall;
     addr_cause_[r] = Stall::AddrRegLoad;
-    pending_ |= treg_bit(r);
   });
   for_each_bit(t.late_addr_writes, [&](unsigned r) {
     if (!(t.load_writes & treg_bit(r))) data_ready_[r] = end;
     addr_ready_[r] = end + kDregToAddrRegStall;
     addr_cause_[r] = Stall::AddrRegMove;
-    pending_ |= treg_bit(r);
   });
   for_each_bit(t.mac_writes, [&](unsigned r) {
     data_ready_[r] = end + kMacResultLatency;
     if (!((t.load_writes | t.late_addr_writes) & treg_bit(r))) addr_ready_[r] = end;
-    pending_ |= treg_bit(r);
+  });
+  for_each_bit(t.load_writes | t.late_addr_writes | t.mac_writes, [&](unsigned r) {
+    if (data_ready_[r] > end) pending_data_ |= treg_bit(r);
+    if (addr_ready_[r] > end) pending_addr_ |= treg_bit(r);
   });
 }
 

@@ -15,16 +15,25 @@ constexpr uint32_t kL1CodeBase = 0xFFA00000, kL1CodeEnd = 0xFFA14000;
 constexpr uint32_t kSystemMmrBase = 0xFFC00000;  // system MMRs up to the core MMRs
 }  // namespace timing
 
-// A store data_stall() would charge nothing and change nothing for but the
-// hit count: every store at or above L1 data (posted to system MMRs), one a
-// platform reported, and one to the data-cache line the last cached access
-// used once it is dirty (resident, the most recent in its set, and only a
+// A store data_stall() would charge nothing for, making its changes: every
+// store at or above L1 data (posted to system MMRs), one a platform
+// reported, one to the data-cache line the last cached access used once it
+// is dirty (resident, the most recent in its set, and only a
 // write-back line gets dirty). The same line has the same bank (an address
 // bit above the line offset) and policy (the CPLBs, which reset last_dline_).
 bool TimingModel::store_costs_nothing(const DataAccess& a) {
   if (a.addr >= timing::kL1DataBankA || a.platform_cycles) return true;
-  if ((a.addr & ~31u) != (last_dline_ & ~31u) || !last_dline_dirty_) return false;
-  dcache_[last_dline_ & 1].count_hit(true);
+  if ((a.addr & ~31u) == (last_dline_ & ~31u) && last_dline_dirty_) {
+    dcache_[last_dline_ & 1].count_hit(true);
+    return true;
+  }
+  // With everything cached (write-back), a store to the line used last in
+  // its set is a hit that marks it dirty.
+  if (!all_cached_) return false;
+  const unsigned bank = dcache_bank(dctl_, a.addr);
+  if (!dcache_[bank].write_back_if_most_recent(a.addr)) return false;
+  last_dline_ = (a.addr & ~31u) | bank;
+  last_dline_dirty_ = true;
   return true;
 }
 
@@ -74,7 +83,7 @@ bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
                                                               unsigned count) {
   // (A fetch made here and then left to retire_full() is one it does not
   // make again: the fetch block matches then.)
-  if (kind != RetireKind::Full && !((t.reads | t.addr_reads) & pending_) &&
+  if (kind != RetireKind::Full && !waits(t) &&
       (((pc & fetch_block_mask_) == last_fetch_block_ &&
         ((pc + len - 1) & fetch_block_mask_) == last_fetch_block_) ||
        fetch_costs_nothing(pc, len))) {
@@ -84,7 +93,7 @@ bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
         if (count == 1 && !(accesses[0].write && store_costs_nothing(accesses[0]))) break;
         ++stats_.bundles;
         ++now_;
-        pending_ &= ~t.writes;
+        written(t);
         return 1;
       case RetireKind::CondBranch: {
         if (count) break;
@@ -94,7 +103,7 @@ bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
         stats_.stall[unsigned(Stall::Multicycle)] += t.cycles - 1;
         const uint32_t cycles = 1 + extra + (t.cycles - 1u);
         if (branched) last_fetch_block_ = 1;
-        pending_ &= ~t.writes;
+        written(t);
         now_ += cycles;
         return cycles;
       }
@@ -103,7 +112,7 @@ bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
         ++stats_.bundles;
         stats_.stall[unsigned(Stall::Flow)] += t.cycles - 1u;
         if (branched) last_fetch_block_ = 1;
-        pending_ &= ~t.writes;
+        written(t);
         now_ += t.cycles;
         return t.cycles;
       case RetireKind::Load:
@@ -111,13 +120,14 @@ bool TimingModel::fetch_costs_nothing(uint32_t pc, unsigned len) {
         if (branched || count != 1 || accesses[0].write || !load_costs_nothing(accesses[0])) break;
         ++stats_.bundles;
         ++now_;
-        pending_ &= ~t.writes;
+        written(t);
         for (RegMask m = t.load_writes; m; m &= m - 1) {
           const unsigned r = unsigned(__builtin_ctzll(m));
           data_ready_[r] = now_ + timing::kLoadToDregUseStall;
           addr_ready_[r] = now_ + timing::kLoadToAddrRegStall;
           addr_cause_[r] = Stall::AddrRegLoad;
-          pending_ |= treg_bit(r);
+          if constexpr (timing::kLoadToDregUseStall > 0) pending_data_ |= treg_bit(r);
+          if constexpr (timing::kLoadToAddrRegStall > 0) pending_addr_ |= treg_bit(r);
         }
         return 1;
       default: break;

@@ -101,6 +101,16 @@ class SetAssocCache {
     return true;
   }
 
+  // write(addr, true, ...) when addr is in the line used last in its set:
+  // a write-back hit, which marks it dirty. False: nothing changed.
+  bool write_back_if_most_recent(uint32_t addr) {
+    Line& l = lines_[most_recent_[set_index(addr)]];
+    if (!l.valid || l.tag != line_addr(addr)) return false;
+    l.dirty = true;
+    count_hit(true);
+    return true;
+  }
+
   // A hit on the line the previous access used (the caller knows it is the
   // most recent in its set, so only the statistics change).
   void count_hit(bool write) {

@@ -101,12 +101,12 @@ class TimingModel {
   uint32_t retire(const BundleTiming& t, uint32_t pc, unsigned len, bool branched,
                   const DataAccess* accesses, unsigned count) {
     // Most bundles: nothing to wait for, nothing to fetch, no data access.
-    if (t.simple && count == 0 && !branched && !((t.reads | t.addr_reads) & pending_) &&
+    if (t.simple && count == 0 && !branched && !waits(t) &&
         (pc & fetch_block_mask_) == last_fetch_block_ &&
         ((pc + len - 1) & fetch_block_mask_) == last_fetch_block_) {
       ++stats_.bundles;
       ++now_;
-      pending_ &= ~t.writes;
+      written(t);
       return 1;
     }
     return retire_full(t, pc, len, branched, accesses, count);
@@ -146,7 +146,7 @@ class TimingModel {
  private:
   uint32_t fetch_stall(uint32_t pc, unsigned len);
   inline bool fetch_costs_nothing(uint32_t pc, unsigned len);
-  uint64_t hazard_wait(const BundleTiming& t, RegMask waiting, uint64_t start);
+  uint64_t hazard_wait(const BundleTiming& t, uint64_t start);
   void note_late_results(const BundleTiming& t, uint64_t end);
   uint32_t memory_stalls(const DataAccess* accesses, unsigned count, uint64_t end);
   inline bool store_costs_nothing(const DataAccess& a);
@@ -177,7 +177,19 @@ class TimingModel {
   uint64_t data_ready_[TREG_COUNT] = {};
   uint64_t addr_ready_[TREG_COUNT] = {};
   Stall addr_cause_[TREG_COUNT] = {};
-  RegMask pending_ = 0;  // registers with a result still on its way
+  // Registers with a result still on its way to the execution units
+  // (data_ready_ later than now) and to the DAGs (addr_ready_): a superset,
+  // cleared when a register is written again or its result is in.
+  RegMask pending_data_ = 0, pending_addr_ = 0;
+  // Whether the bundle reads a register that may still be on its way.
+  bool waits(const BundleTiming& t) const {
+    return (t.reads & pending_data_) | (t.addr_reads & pending_addr_);
+  }
+  // Its writes are on time (note_late_results() marks the late ones again).
+  void written(const BundleTiming& t) {
+    pending_data_ &= ~t.writes;
+    pending_addr_ &= ~t.writes;
+  }
   // The data-cache line (| bank) of the last cached access, and whether it
   // is dirty.
   static constexpr uint32_t kNoLine = ~0u;
