@@ -4,6 +4,7 @@
 
 #include "orgsim/bf537.h"
 #include "orgsim/isa/cplb.h"
+#include "timing_fast.h"
 #include "timing_params.h"
 
 namespace orgsim::isa {
@@ -12,13 +13,12 @@ namespace {
 
 using namespace timing;
 
-// BF537 memory map (Hardware Reference, "Memory Map"; orgsim/bf537.h).
-constexpr uint32_t kL1CodeBase = BF537_L1_CODE,
-                   kL1CodeEnd = BF537_L1_CODE_CACHE + BF537_L1_CODE_CACHE_SIZE;
+// BF537 memory map (Hardware Reference, "Memory Map"; orgsim/bf537.h; the
+// L1 code range and the system MMR base: timing_fast.h).
 constexpr uint32_t kL1DataEnd = BF537_L1_CODE;  // banks A and B below, from BF537_L1_DATA_A
 constexpr uint32_t kScratchBase = BF537_L1_SCRATCH,
                    kScratchEnd = BF537_L1_SCRATCH + BF537_L1_SCRATCH_SIZE;
-constexpr uint32_t kSystemMmrBase = BF537_SYSMMR_BASE, kCoreMmrBase = BF537_COREMMR_BASE;
+constexpr uint32_t kCoreMmrBase = BF537_COREMMR_BASE;
 
 // The core's MMU registers, indexes into its mmu[] words.
 constexpr unsigned kDmemControl = BF537_MMU_INDEX(DMEM_CONTROL),
@@ -87,9 +87,10 @@ BundleTiming bundle_timing(const Bundle& b) {
 TimingModel::RetireKind TimingModel::retire_kind(const BundleTiming& t) {
   if (t.simple) return RetireKind::Simple;
   if (t.late_addr_writes | t.mac_writes) return RetireKind::Full;
-  // Loads are left to retire_full(): streams through arrays rarely hit the
-  // last data-cache line, and the failed test cost more than the hits saved.
-  if (t.flow == Flow::None || t.load_writes) return RetireKind::Full;
+  if (t.flow == Flow::None) {
+    return t.load_writes && t.cycles == 1 ? RetireKind::Load : RetireKind::Full;
+  }
+  if (t.load_writes) return RetireKind::Full;
   switch (t.flow) {
     case Flow::CondBranch: return RetireKind::CondBranch;
     case Flow::Jump:
@@ -121,7 +122,7 @@ void TimingModel::reset() {
   now_ = 0;
   std::fill(std::begin(data_ready_), std::end(data_ready_), 0);
   std::fill(std::begin(addr_ready_), std::end(addr_ready_), 0);
-  pending_ = 0;
+  pending_data_ = pending_addr_ = 0;
   last_dline_ = kNoLine;
   last_fetch_block_ = 1;
   fetch_block_mask_ = ~31u;
@@ -276,9 +277,7 @@ uint32_t TimingModel::retire_full(const BundleTiming& t, uint32_t pc, unsigned l
   // Register hazards: the bundle issues when its last operand is ready.
   // Only registers still waiting for a late result can hold it back.
   uint64_t issue = start;
-  if (const RegMask waiting = (t.reads | t.addr_reads) & pending_) {
-    issue = hazard_wait(t, waiting, start);
-  }
+  if (waits(t)) issue = hazard_wait(t, start);
   ++stats_.bundles;
   uint64_t end = issue + 1;
   // Flow changes and multi-cycle instructions.
@@ -315,47 +314,54 @@ uint32_t TimingModel::retire_full(const BundleTiming& t, uint32_t pc, unsigned l
   }
 
   // Results: when later bundles may use what this one wrote.
-  pending_ &= ~t.writes;
+  written(t);
   if (t.load_writes | t.late_addr_writes | t.mac_writes) note_late_results(t, end);
   now_ = end;
   return uint32_t(end - start);
 }
 
-uint64_t TimingModel::hazard_wait(const BundleTiming& t, RegMask waiting, uint64_t start) {
+uint64_t TimingModel::hazard_wait(const BundleTiming& t, uint64_t start) {
   uint64_t issue = start;
   Stall cause = Stall::DataHazard;
-  for_each_bit(waiting & t.reads, [&](unsigned r) { issue = std::max(issue, data_ready_[r]); });
-  for_each_bit(waiting & t.addr_reads, [&](unsigned r) {
+  const RegMask data_waiting = t.reads & pending_data_, addr_waiting = t.addr_reads & pending_addr_;
+  for_each_bit(data_waiting, [&](unsigned r) { issue = std::max(issue, data_ready_[r]); });
+  for_each_bit(addr_waiting, [&](unsigned r) {
     if (addr_ready_[r] > issue) {
       issue = addr_ready_[r];
       cause = addr_cause_[r];
     }
   });
   // Registers whose results are in by now wait for nothing any more.
-  for_each_bit(waiting, [&](unsigned r) {
-    if (data_ready_[r] <= start && addr_ready_[r] <= start) pending_ &= ~treg_bit(r);
+  for_each_bit(data_waiting, [&](unsigned r) {
+    if (data_ready_[r] <= start) pending_data_ &= ~treg_bit(r);
+  });
+  for_each_bit(addr_waiting, [&](unsigned r) {
+    if (addr_ready_[r] <= start) pending_addr_ &= ~treg_bit(r);
   });
   if (issue > start) stats_.stall[unsigned(cause)] += issue - start;
   return issue;
 }
 
+// A result is on its way while its ready cycle is later than the end of
+// this bundle (where the next one starts).
 void TimingModel::note_late_results(const BundleTiming& t, uint64_t end) {
   for_each_bit(t.load_writes, [&](unsigned r) {
     data_ready_[r] = end + kLoadToDregUseStall;
     addr_ready_[r] = end + kLoadToAddrRegStall;
     addr_cause_[r] = Stall::AddrRegLoad;
-    pending_ |= treg_bit(r);
   });
   for_each_bit(t.late_addr_writes, [&](unsigned r) {
     if (!(t.load_writes & treg_bit(r))) data_ready_[r] = end;
     addr_ready_[r] = end + kDregToAddrRegStall;
     addr_cause_[r] = Stall::AddrRegMove;
-    pending_ |= treg_bit(r);
   });
   for_each_bit(t.mac_writes, [&](unsigned r) {
     data_ready_[r] = end + kMacResultLatency;
     if (!((t.load_writes | t.late_addr_writes) & treg_bit(r))) addr_ready_[r] = end;
-    pending_ |= treg_bit(r);
+  });
+  for_each_bit(t.load_writes | t.late_addr_writes | t.mac_writes, [&](unsigned r) {
+    if (data_ready_[r] > end) pending_data_ |= treg_bit(r);
+    if (addr_ready_[r] > end) pending_addr_ |= treg_bit(r);
   });
 }
 
