@@ -14,6 +14,7 @@
 // one with --gtest_filter.
 #define SC_INCLUDE_DYNAMIC_PROCESSES  // sc_spawn: the cable puller
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <map>
@@ -36,9 +37,11 @@ namespace {
 
 std::string g_elf;
 
-// A 640x480 binary PPM (every camera frame shows it).
+// A 640x480 binary PPM (every camera frame shows it), named after the
+// process: CTest runs each test of this file as its own process, side by side.
 std::string write_picture() {
-  const std::string path = testing::TempDir() + "organism_pair_picture.ppm";
+  const std::string path =
+      testing::TempDir() + "organism_pair_picture." + std::to_string(getpid()) + ".ppm";
   std::FILE* f = std::fopen(path.c_str(), "wb");
   std::fprintf(f, "P6\n640 480\n255\n");
   for (uint32_t y = 0; y < 480; ++y) {
@@ -82,6 +85,7 @@ struct Pair {
   unsigned dropped = 0;
   std::unique_ptr<EthernetWire> cable;
 
+  ~Pair() { std::remove(picture.c_str()); }
   explicit Pair(bool own_delivery) {
     PropertyStore& props = PropertyStore::global();
     props.set("m1.camera.source", picture);
