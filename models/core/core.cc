@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "orgsim/bf537.h"
 #include "orgsim/isa/report.h"
 #include "orgsim/models/common/log.h"
 #include "orgsim/models/sic/sic.h"
@@ -114,10 +115,8 @@ sc_core::sc_time Core::local_time() const {
   return qk_.get_current_time();
 }
 
-isa::AccessResult Core::system_mmr(void* context, uint32_t addr, void* data, unsigned size,
-                                   bool write, uint32_t* cycles) {
-  Core& self = *static_cast<Core*>(context);
-  tlm::tlm_generic_payload tx;
+void Core::transport(tlm::tlm_generic_payload& tx, uint32_t addr, void* data, unsigned size,
+                     bool write, uint32_t* cycles) {
   tx.set_address(addr);
   tx.set_data_ptr(static_cast<unsigned char*>(data));
   tx.set_data_length(size);
@@ -126,13 +125,19 @@ isa::AccessResult Core::system_mmr(void* context, uint32_t addr, void* data, uns
   tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
   tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   const sc_core::sc_time before =
-      self.in_run_ ? self.chunk_time(self.cpu_->stats().cycles - self.chunk_cycles0_)
-                   : self.qk_.get_local_time();
+      in_run_ ? chunk_time(cpu_->stats().cycles - chunk_cycles0_) : qk_.get_local_time();
   sc_core::sc_time delay = before;
-  self.socket->b_transport(tx, delay);
+  socket->b_transport(tx, delay);
   const sc_core::sc_time spent = delay > before ? delay - before : sc_core::SC_ZERO_TIME;
-  const uint64_t period = self.clocks_.cclk_period().value();
+  const uint64_t period = clocks_.cclk_period().value();
   *cycles = uint32_t((spent.value() + period - 1) / period);
+}
+
+isa::AccessResult Core::system_mmr(void* context, uint32_t addr, void* data, unsigned size,
+                                   bool write, uint32_t* cycles) {
+  Core& self = *static_cast<Core*>(context);
+  tlm::tlm_generic_payload tx;
+  self.transport(tx, addr, data, size, write, cycles);
   if (tx.is_response_error()) {
     // A system MMR error: the access completes (reads give 0) and the core
     // takes a hardware error interrupt (Hardware Reference, "Hardware
@@ -154,26 +159,16 @@ isa::AccessResult Core::system_mmr(void* context, uint32_t addr, void* data, uns
 isa::AccessResult Core::bus_device(void* context, uint32_t addr, void* data, unsigned size,
                                    bool write, uint32_t* cycles) {
   Core& self = *static_cast<Core*>(context);
-  // Async banks only (0x20000000-0x203FFFFF): elsewhere nothing is mapped.
-  if (addr < 0x20000000u || addr >= 0x20400000u || size > 0x20400000u - addr)
+  // Async banks only: elsewhere nothing is mapped.
+  constexpr uint32_t kAsyncEnd = BF537_ASYNC_BASE + 4 * BF537_ASYNC_BANK_SIZE;
+  if (addr < BF537_ASYNC_BASE || addr >= kAsyncEnd || size > kAsyncEnd - addr)
     return isa::AccessResult::Unmapped;
   tlm::tlm_generic_payload tx;
-  tx.set_address(addr);
-  tx.set_data_ptr(static_cast<unsigned char*>(data));
-  tx.set_data_length(size);
-  tx.set_streaming_width(size);
-  tx.set_byte_enable_ptr(nullptr);
-  tx.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-  tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  const sc_core::sc_time before =
-      self.in_run_ ? self.chunk_time(self.cpu_->stats().cycles - self.chunk_cycles0_)
-                   : self.qk_.get_local_time();
-  sc_core::sc_time delay = before;
-  self.socket->b_transport(tx, delay);
-  if (tx.is_response_error()) return isa::AccessResult::Unmapped;
-  const sc_core::sc_time spent = delay > before ? delay - before : sc_core::SC_ZERO_TIME;
-  const uint64_t period = self.clocks_.cclk_period().value();
-  *cycles = uint32_t((spent.value() + period - 1) / period);
+  self.transport(tx, addr, data, size, write, cycles);
+  if (tx.is_response_error()) {
+    *cycles = 0;  // nothing answered: no bus time to charge
+    return isa::AccessResult::Unmapped;
+  }
   return isa::AccessResult::Ok;
 }
 

@@ -145,6 +145,10 @@ class Core : public sc_core::sc_module {
                                       bool write, uint32_t* cycles);
   static isa::AccessResult system_mmr(void* context, uint32_t addr, void* data, unsigned size,
                                       bool write, uint32_t* cycles);
+  // One access through the socket at the core's local time; *cycles gets the
+  // core cycles the target's delay added. The payload keeps the response.
+  void transport(tlm::tlm_generic_payload& tx, uint32_t addr, void* data, unsigned size, bool write,
+                 uint32_t* cycles);
   static uint32_t external_latency_hook(void* context, uint32_t addr, unsigned bytes, bool write,
                                         bool line_fill, uint64_t now);
   // Core cycles to local time within the chunk being run.
