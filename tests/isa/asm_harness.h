@@ -31,4 +31,27 @@ struct AsmMachine {
   std::string console;
 };
 
+// Operating-environment start-up: EVT15 -> `main`, EVT3 (exceptions) ->
+// `evx`, any `extra_vectors` lines (R0 and P5 = EVT0 free to use), IMASK
+// all set, then RTI from reset into IVG15 (supervisor) at `main`. The
+// program supplies the labels.
+inline std::string supervisor_boot(const std::string& extra_vectors = "") {
+  return R"(
+    P5.L = 0x2000; P5.H = 0xffe0;    // EVT0
+    R0.L = main; R0.H = main;
+    [P5 + 60] = R0;                  // EVT15
+    R0.L = evx; R0.H = evx;
+    [P5 + 12] = R0;                  // EVT3
+)" + extra_vectors +
+         R"(
+    P4.L = 0x2104; P4.H = 0xffe0;
+    R0 = -1;
+    [P4] = R0;                       // IMASK: everything
+    RAISE 15;
+    R0.L = main; R0.H = main;
+    RETI = R0;
+    RTI;
+)";
+}
+
 }  // namespace orgsim::test

@@ -239,21 +239,10 @@ TEST(Blocks, NestedLoopsWithSeparateAndSharedBottoms) {
 // The core timer (every clock, auto-reload) interrupts straight-line code
 // and a hardware loop: the interrupts are taken at the same bundles.
 TEST(Blocks, CoreTimerExpiresAtTheSameBundleAsOneBundleAtATime) {
-  const std::string src = R"(
-    P5.L = 0x2000; P5.H = 0xffe0;
-    R0.L = main; R0.H = main;
-    [P5 + 60] = R0;                  // EVT15
-    R0.L = evx; R0.H = evx;
-    [P5 + 12] = R0;                  // EVT3
+  const std::string src = orgsim::test::supervisor_boot(R"(
     R0.L = tmr; R0.H = tmr;
     [P5 + 24] = R0;                  // EVT6
-    P4.L = 0x2104; P4.H = 0xffe0;
-    R0 = -1;
-    [P4] = R0;                       // IMASK: everything
-    RAISE 15;
-    R0.L = main; R0.H = main;
-    RETI = R0;
-    RTI;
+)") + R"(
 evx: HLT;
 tmr:
     R7 += 1;

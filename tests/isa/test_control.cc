@@ -320,25 +320,12 @@ TEST(Control, VirtualEnvironmentFaultsStopTheRun) {
 // --- operating environment: the core event controller -----------------------
 
 // Leaves the reset event for IVG15 (supervisor) at label `main`.
-const char* const kBoot = R"(
-    P5.L = 0x2000; P5.H = 0xffe0;    // EVT0
-    R0.L = main; R0.H = main;
-    [P5 + 60] = R0;                  // EVT15
-    R0.L = evx; R0.H = evx;
-    [P5 + 12] = R0;                  // EVT3
-    P4.L = 0x2104; P4.H = 0xffe0;
-    R0 = -1;
-    [P4] = R0;                       // IMASK: everything
-    RAISE 15;
-    R0.L = main; R0.H = main;
-    RETI = R0;
-    RTI;
-)";
+const std::string kBoot = orgsim::test::supervisor_boot();
 
 TEST(Cec, StartsInResetAndLeavesItWithRti) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + R"(
+  ASSERT_EQ(m.run(kBoot + R"(
 evx: HLT;
 main:
     P4.L = 0x2108; P4.H = 0xffe0;
@@ -353,7 +340,7 @@ main:
 TEST(Cec, ExcptVectorsThroughEvt3AndRtxReturns) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + R"(
+  ASSERT_EQ(m.run(kBoot + R"(
 evx:
     R1 = SEQSTAT;
     R2 = RETX;
@@ -378,7 +365,7 @@ after:
 TEST(Cec, ErrorExceptionReturnsToTheFaultingInstruction) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + R"(
+  ASSERT_EQ(m.run(kBoot + R"(
 evx:
     R1 = SEQSTAT;
     R2 = RETX;
@@ -406,7 +393,7 @@ TEST(Cec, ExceptionInResetIsADoubleFault) {
 TEST(Cec, ExceptionInTheExceptionHandlerIsADoubleFault) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  EXPECT_EQ(m.run(std::string(kBoot) + R"(
+  EXPECT_EQ(m.run(kBoot + R"(
 evx:
     EXCPT 1;
 main:
@@ -420,7 +407,7 @@ main:
 TEST(Cec, SoftwareInterruptNestingAndReti) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + R"(
+  ASSERT_EQ(m.run(kBoot + R"(
 evx: HLT;
 ivg14:
     R1 = RETI;
@@ -448,7 +435,7 @@ next:
 TEST(Cec, GlobalDisableHoldsInterruptsUntilRetiIsPushed) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + R"(
+  ASSERT_EQ(m.run(kBoot + R"(
 evx: HLT;
 ivg14:
     R7 += 1;
@@ -503,7 +490,7 @@ bad:
 TEST(Cec, CoreTimerInterrupt) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + R"(
+  ASSERT_EQ(m.run(kBoot + R"(
 evx: HLT;
 tmr:
     R7 += 1;

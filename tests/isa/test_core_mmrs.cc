@@ -114,19 +114,7 @@ TEST(CoreMmrs, RefusedAccesses) {
 
 // A refused core MMR access in a program: EXCAUSE 0x2E (illegal use of a
 // supervisor resource), vectored through EVX.
-const char* const kBoot = R"(
-    P5.L = 0x2000; P5.H = 0xffe0;    // EVT0
-    R0.L = main; R0.H = main;
-    [P5 + 60] = R0;                  // EVT15
-    R0.L = evx; R0.H = evx;
-    [P5 + 12] = R0;                  // EVT3
-    P4.L = 0x2104; P4.H = 0xffe0;
-    R0 = -1;
-    [P4] = R0;                       // IMASK: everything
-    RAISE 15;
-    R0.L = main; R0.H = main;
-    RETI = R0;
-    RTI;
+const std::string kBoot = orgsim::test::supervisor_boot() + R"(
 evx:
     R1 = SEQSTAT;
     R2 = RETX;
@@ -136,8 +124,7 @@ evx:
 void expect_refused(const std::string& access) {
   AsmMachine m;
   m.cpu.set_environment(Environment::Operating);
-  ASSERT_EQ(m.run(std::string(kBoot) + "main:\n R4.L = bad; R4.H = bad;\n R1 = 0;\n" + access +
-                  "\n HLT;\n"),
+  ASSERT_EQ(m.run(kBoot + "main:\n R4.L = bad; R4.H = bad;\n R1 = 0;\n" + access + "\n HLT;\n"),
             StopReason::Exited)
       << access;
   EXPECT_EQ(m.cpu.s.r(1) & 0x3F, EXC_ILLEGAL_SUPERVISOR) << access;
