@@ -115,6 +115,24 @@ unsigned and_parity(uint64_t a, uint64_t b) { return std::popcount(a & b & kMask
 
 uint32_t set_lo(uint32_t r, uint32_t lo) { return (r & 0xFFFF0000u) | (lo & 0xFFFF); }
 
+// A saturating half-register shift whose magnitude n is above 16 (a
+// negative count): the value moves 32 - n places left, saturating when the
+// sign changes.
+uint32_t half_shift_left_sat_by_right(Astat& a, uint32_t in, unsigned n) {
+  const uint32_t shifted = (in << (32 - n)) & 0xFFFF;
+  uint32_t r;
+  if ((shifted & 0x8000) != (in & 0x8000)) {
+    r = (in & 0x8000) ? 0x8000 : 0x7FFF;
+    set_v_sticky(a, true);
+  } else {
+    r = shifted;
+    set_v(a, false);
+  }
+  a.az = r == 0;
+  a.an = (r >> 15) & 1;
+  return r;
+}
+
 void write_half(Cpu& cpu, unsigned d, bool high, uint32_t v) {
   if (high) {
     cpu.set_dreg_hi(d, uint16_t(v));
@@ -425,17 +443,7 @@ void shift_half_imm(Cpu& cpu, const ShiftFields& f, unsigned immag, unsigned new
     r = uint32_t(lshift(a, in, immag, 16, true, true));
   } else if (f.sop == 1) {
     if (newimmag > 16) {
-      const unsigned sh = 32 - newimmag;
-      const uint32_t shifted = (in << sh) & 0xFFFF;
-      if ((shifted & 0x8000) != (in & 0x8000)) {
-        r = (in & 0x8000) ? 0x8000 : 0x7FFF;
-        set_v_sticky(a, true);
-      } else {
-        r = shifted;
-        set_v(a, false);
-      }
-      a.az = r == 0;
-      a.an = (r >> 15) & 1;
+      r = half_shift_left_sat_by_right(a, in, newimmag);
     } else {
       r = uint32_t(ashiftrt(a, in, newimmag, 16));
     }
@@ -611,17 +619,7 @@ void fast_shift_half_imm(Cpu& cpu, const FastInsn& x) {
   } else if constexpr (kForm == kHalfShiftLeftSat) {
     r = uint32_t(lshift(a, in, n, 16, true, true));
   } else if constexpr (kForm == kHalfShiftLeftSatByRight) {
-    const unsigned sh = 32 - n;
-    const uint32_t shifted = (in << sh) & 0xFFFF;
-    if ((shifted & 0x8000) != (in & 0x8000)) {
-      r = (in & 0x8000) ? 0x8000 : 0x7FFF;
-      set_v_sticky(a, true);
-    } else {
-      r = shifted;
-      set_v(a, false);
-    }
-    a.az = r == 0;
-    a.an = (r >> 15) & 1;
+    r = half_shift_left_sat_by_right(a, in, n);
   } else if constexpr (kForm == kHalfLshiftRight) {
     r = uint32_t(lshiftrt(a, in, n, 16));
   } else {
